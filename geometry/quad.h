@@ -1,0 +1,22 @@
+#pragma once
+#include <array>
+
+#include "geometry/shape.h"
+
+namespace vfs {
+// Bilinear patch through 4 points (may be non-planar):
+// x(s,t) = (1−s)(1−t) p0 + s(1−t) p1 + s t p2 + (1−s) t p3; front = x_s × x_t.
+class Quad final : public Shape {
+ public:
+  explicit Quad(const std::array<Vec3, 4>& p);
+  ParamBox domain() const override;
+  SurfacePoint eval(double s, double t) const override;
+  double area() const override;  // exact if planar, else quadrature to ~1e-15
+  bool planar() const override { return planar_; }
+  Bounds bounds(const ParamBox& box) const override;
+ private:
+  std::array<Vec3, 4> p_;
+  bool planar_;
+  double area_;
+};
+}  // namespace vfs

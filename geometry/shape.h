@@ -1,0 +1,56 @@
+#pragma once
+// A parametric surface piece x(u, v) on a parameter box. Every surface type
+// answers these few questions; the solver only ever sees this interface (and,
+// in its hot loop, arrays of points sampled from it).
+#include <string>
+
+#include "geometry/vec3.h"
+
+namespace vfs {
+
+struct ParamBox {
+  double u0, u1, v0, v1;
+  double du() const { return u1 - u0; }
+  double dv() const { return v1 - v0; }
+};
+
+// A point on the surface and its two partial derivatives.
+struct SurfacePoint {
+  Vec3 x, xu, xv;
+};
+
+// Axis-aligned bounding box.
+struct Bounds {
+  Vec3 lo, hi;
+};
+
+// All unit normals of a region lie within `half_angle` (radians) of `axis`.
+struct NormalCone {
+  Vec3 axis;
+  double half_angle;
+};
+
+class Shape {
+ public:
+  virtual ~Shape() = default;
+  // The full parameter box (angles in radians).
+  virtual ParamBox domain() const = 0;
+  // Point and partial derivatives at (u, v).
+  virtual SurfacePoint eval(double u, double v) const = 0;
+  // +1 or -1: the front (radiating) normal is orientation() * (x_u × x_v).
+  // Shapes whose natural parameter order gives the back side return -1.
+  virtual double orientation() const { return 1.0; }
+  // Exact area of the whole shape (closed form where one exists).
+  virtual double area() const = 0;
+  // True when the shape lies in one plane (lets the solver use exact formulas).
+  virtual bool planar() const { return false; }
+  // Conservative bounds of the image of `box`.
+  virtual Bounds bounds(const ParamBox& box) const;
+  // A cone containing every front unit normal over `box`.
+  virtual NormalCone normal_cone(const ParamBox& box) const;
+
+  // Front unit normal at (u, v), orientation applied.
+  Vec3 front_normal(double u, double v) const;
+};
+
+}  // namespace vfs

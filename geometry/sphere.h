@@ -1,0 +1,23 @@
+#pragma once
+#include "geometry/frame.h"
+#include "geometry/shape.h"
+
+namespace vfs {
+// Sphere zone: x(θ, φ) = c + R (sin θ cos φ e1 + sin θ sin φ e2 + cos θ axis),
+// θ ∈ [t0, t1] polar angle from the axis, φ ∈ [p0, p1] (radians);
+// x_θ × x_φ = R² sin θ · outward: front = outward.
+class Sphere final : public Shape {
+ public:
+  Sphere(const Vec3& center, const Frame& frame, double radius, double t0, double t1,
+         double p0, double p1);
+  ParamBox domain() const override;
+  SurfacePoint eval(double theta, double phi) const override;
+  double area() const override;
+  Bounds bounds(const ParamBox& box) const override;
+  NormalCone normal_cone(const ParamBox& box) const override;
+ private:
+  Vec3 c_;
+  Frame f_;
+  double R_, t0_, t1_, p0_, p1_;
+};
+}  // namespace vfs

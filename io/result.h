@@ -1,0 +1,47 @@
+#pragma once
+// What a run produces and a result file holds (SPEC §3). Plain data: the
+// solver fills it, io/result_file writes and reads it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace vfs {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct ViewFactorResult {
+  std::string scene_text;
+
+  // Per surface [S].
+  std::vector<std::string> surface_names;
+  std::vector<double> surface_area;
+  std::vector<int64_t> first_patch, patch_count;
+
+  // Per patch [N].
+  std::vector<int64_t> patch_surface;
+  std::vector<double> patch_area;
+  RowMatrix patch_centroid;  // [N, 3]
+  RowMatrix patch_normal;    // [N, 3] unit normal at the parameter centre
+
+  RowMatrix view_factors;          // [N, N] F[i, j], after enforcement
+  RowMatrix surface_view_factors;  // [S, S]
+  RowMatrix error_estimates;       // [N, N] estimated |error| of each F[i, j] (may be empty)
+
+  // Attributes of /view_factors.
+  double tolerance = 0;
+  int64_t order = 0;  // 0 = adaptive
+  std::string enforce = "none";
+  int64_t enclosure = 0;
+  double max_reciprocity_error = 0;
+  double max_closure_error = 0;
+  double seconds = 0;
+  // Extras (also attributes): counts and the worst estimated error.
+  int64_t pairs = 0;           // unordered patch pairs considered
+  int64_t pairs_hard = 0;      // flagged hard (touching, shared edge, self-view, near)
+  int64_t kernel_evaluations = 0;
+  double max_error_estimate = 0;
+};
+
+}  // namespace vfs

@@ -1,0 +1,51 @@
+#pragma once
+// The scene file (SPEC §2): solver settings and surfaces.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/surface.h"
+
+namespace vfs {
+
+// Bad input: the message names the file, the surface and the field.
+// Mapped to exit status 2 by the command line.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Enforce { none, reciprocity, closure };
+enum class Obstruction { automatic, on, off };
+enum class Enclosure { automatic, yes, no };
+
+struct SolverSettings {
+  double tolerance = 1e-6;
+  int order = 0;  // 0 = auto (adaptive to `tolerance`); N > 0 = fixed Gauss order
+  Obstruction obstruction = Obstruction::automatic;
+  Enforce enforce = Enforce::closure;
+  Enclosure enclosure = Enclosure::automatic;
+};
+
+struct Scene {
+  std::string path;  // as given
+  std::string text;  // the file's text, stored in the result
+  SolverSettings solver;
+  std::vector<Surface> surfaces;
+  std::optional<double> ambient_temperature;  // top-level, optional (for `radiate`)
+};
+
+// Parses and validates a scene file. Throws InputError on any bad input:
+// unknown type or field, missing field, wrong kind of value, NaN/inf,
+// non-positive sizes, degenerate geometry, non-coplanar polygon, duplicate
+// names, bad angles. Message form: "FILE: surface 'NAME': field 'FIELD': what".
+Scene load_scene(const std::string& path);
+// Same, from text; `path` is used in messages and to resolve relative files.
+Scene parse_scene(const std::string& text, const std::string& path);
+
+const char* to_string(Enforce e);
+const char* to_string(Obstruction o);
+const char* to_string(Enclosure e);
+
+}  // namespace vfs
