@@ -14,6 +14,8 @@ class Quad final : public Shape {
   double area() const override;  // exact if planar, else quadrature to ~1e-15
   bool planar() const override { return planar_; }
   Bounds bounds(const ParamBox& box) const override;
+  // Added: exact from the corner normals (x_s × x_t is affine in (s, t)).
+  NormalCone normal_cone(const ParamBox& box) const override;
  private:
   std::array<Vec3, 4> p_;
   bool planar_;

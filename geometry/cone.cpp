@@ -1,0 +1,77 @@
+// Cone frustum (or cylinder) lateral surface:
+// x = c + h axis + ρ(h) (cos φ e1 + sin φ e2), ρ(h) = r0 + (r1 − r0) h / H.
+#include "geometry/cone.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "geometry/detail.h"
+
+namespace vfs {
+
+namespace {
+// Front (outward) unit normal along the generator at φ: (r̂ − k axis)/√(1 + k²),
+// k = dρ/dh. It does not depend on h, and is defined at an apex too.
+Vec3 outward(const Frame& f, double k, double phi) {
+  const Vec3 r = std::cos(phi) * f.e1 + std::sin(phi) * f.e2;
+  return (r - k * f.axis) / std::sqrt(1 + k * k);
+}
+}  // namespace
+
+Cone::Cone(const Vec3& center, const Frame& frame, double height, double base_radius,
+           double top_radius, double p0, double p1)
+    : c_(center), f_(frame), H_(height), r0_(base_radius), r1_(top_radius), p0_(p0), p1_(p1) {
+  const char* what = base_radius == top_radius ? "cylinder" : "cone";
+  if (!detail::finite(center)) detail::fail(what, "center is not finite");
+  detail::check_frame(what, frame);
+  if (!detail::finite(height) || !(height > 0)) detail::fail(what, "height must be positive");
+  if (!detail::finite(base_radius) || base_radius < 0 || !detail::finite(top_radius) ||
+      top_radius < 0)
+    detail::fail(what, "radii must be non-negative");
+  if (!(base_radius > 0 || top_radius > 0)) detail::fail(what, "both radii are zero (zero area)");
+  detail::check_angle_range(what, "phi", p0, p1);
+}
+
+ParamBox Cone::domain() const { return {0, H_, p0_, p1_}; }
+
+SurfacePoint Cone::eval(double h, double phi) const {
+  const double k = (r1_ - r0_) / H_, rho = r0_ + k * h;
+  const double c = std::cos(phi), s = std::sin(phi);
+  const Vec3 r = c * f_.e1 + s * f_.e2;
+  return {c_ + h * f_.axis + rho * r, f_.axis + k * r, rho * (-s * f_.e1 + c * f_.e2)};
+}
+
+double Cone::area() const {
+  // |x_h × x_φ| = ρ(h) √(1 + k²): integrates to Δφ · (r0 + r1)/2 · slant.
+  const double slant = std::hypot(H_, r1_ - r0_);
+  return 0.5 * (p1_ - p0_) * (r0_ + r1_) * slant;
+}
+
+Bounds Cone::bounds(const ParamBox& box) const {
+  // Coordinate k is c_k + h a_k + ρ(h) A_k cos(φ − ψ_k): linear in h (ρ is),
+  // so extreme at the h ends; over φ extreme at the φ ends or φ = ψ_k + mπ.
+  std::vector<double> phis{box.v0, box.v1};
+  for (int k = 0; k < 3; ++k)
+    if (f_.e1[k] != 0 || f_.e2[k] != 0)
+      detail::for_each_half_turn(std::atan2(f_.e2[k], f_.e1[k]), box.v0, box.v1,
+                                 [&](double p) { phis.push_back(p); });
+  detail::BoxBuilder bb;
+  for (double p : phis)
+    for (double h : {box.u0, box.u1}) bb.add(eval(h, p).x);
+  return bb.finish(c_.norm() + std::max({H_, std::abs(box.u0), std::abs(box.u1)}) +
+                   std::max(r0_, r1_));
+}
+
+NormalCone Cone::normal_cone(const ParamBox& box) const {
+  // The normal depends on φ only, and its angle to the normal at the centre
+  // φc grows with |φ − φc|: (cos(φ − φc) + k²)/(1 + k²). So the φ ends are the
+  // extremes, exactly.
+  const double k = (r1_ - r0_) / H_, pc = 0.5 * (box.v0 + box.v1);
+  const Vec3 axis = outward(f_, k, pc);
+  const double half = std::max(detail::angle_between(axis, outward(f_, k, box.v0)),
+                               detail::angle_between(axis, outward(f_, k, box.v1)));
+  return {axis, std::min(detail::kPi, half + detail::kAngleMargin)};
+}
+
+}  // namespace vfs

@@ -1,0 +1,89 @@
+#pragma once
+// Small helpers shared by the shape implementations. Internal: not part of
+// the interface the solver or io see.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "geometry/frame.h"
+#include "geometry/shape.h"
+
+namespace vfs::detail {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+
+// Slack added to analytic normal-cone half-angles. The extremal angle itself
+// is exact; this only covers rounding in it and in the caller's normals.
+constexpr double kAngleMargin = 1e-12;
+
+// Bad input: plain-words reason, prefixed by the shape type.
+[[noreturn]] inline void fail(const char* shape, const std::string& why) {
+  throw std::invalid_argument(std::string(shape) + ": " + why);
+}
+
+inline bool finite(const Vec3& v) { return v.allFinite(); }
+inline bool finite(double x) { return std::isfinite(x); }
+
+// Axis-aligned box of a set of points on the surface.
+class BoxBuilder {
+ public:
+  void add(const Vec3& p) {
+    lo_ = lo_.cwiseMin(p);
+    hi_ = hi_.cwiseMax(p);
+  }
+  // The extremes found analytically are exact up to rounding; `scale` is the
+  // magnitude of the terms eval() sums (|centre| + size), so a few rounding
+  // units of it cover any point eval() itself computes inside the region.
+  Bounds finish(double scale) const {
+    const double pad = 64.0 * std::numeric_limits<double>::epsilon() * scale;
+    return {lo_ - Vec3::Constant(pad), hi_ + Vec3::Constant(pad)};
+  }
+
+ private:
+  Vec3 lo_ = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi_ = Vec3::Constant(-std::numeric_limits<double>::infinity());
+};
+
+// Angle between two nonzero vectors. acos of the dot product loses half the
+// digits for small angles (error ~1e-8 at angle 0), which would make a tight
+// normal cone too small; the half-chord form is accurate everywhere.
+inline double angle_between(const Vec3& a, const Vec3& b) {
+  const Vec3 ua = a.normalized(), ub = b.normalized();
+  return 2.0 * std::atan2((ua - ub).norm(), (ua + ub).norm());
+}
+
+// Calls f(x) for every x = psi + m·π lying in [lo, hi]: where a sinusoid
+// A cos(x − psi) reaches its extremes. Clamped so rounding cannot push a
+// candidate outside the region.
+template <class F>
+void for_each_half_turn(double psi, double lo, double hi, F&& f) {
+  const double m0 = std::ceil((lo - psi) / kPi), m1 = std::floor((hi - psi) / kPi);
+  int guard = 0;
+  for (double m = m0; m <= m1 && guard < 8; m += 1.0, ++guard)
+    f(std::clamp(psi + m * kPi, lo, hi));
+}
+
+// A frame handed to a shape must be the right-handed orthonormal kind
+// make_frame builds; a left-handed one would silently flip the front side.
+inline void check_frame(const char* shape, const Frame& f) {
+  const double tol = 1e-9;
+  if (!finite(f.e1) || !finite(f.e2) || !finite(f.axis)) fail(shape, "frame is not finite");
+  if (std::abs(f.e1.norm() - 1) > tol || std::abs(f.e2.norm() - 1) > tol ||
+      std::abs(f.axis.norm() - 1) > tol || std::abs(f.e1.dot(f.e2)) > tol ||
+      std::abs(f.e1.dot(f.axis)) > tol || std::abs(f.e2.dot(f.axis)) > tol ||
+      f.e1.cross(f.e2).dot(f.axis) < 0)
+    fail(shape, "frame is not right-handed orthonormal");
+}
+
+// a0 < a1 and a1 − a0 ≤ 2π (with slack for a degree→radian conversion of 360).
+inline void check_angle_range(const char* shape, const char* what, double a0, double a1) {
+  if (!finite(a0) || !finite(a1)) fail(shape, std::string(what) + " is not finite");
+  if (!(a0 < a1)) fail(shape, std::string(what) + " must be increasing (a0 < a1)");
+  if (a1 - a0 > kTwoPi * (1 + 1e-12)) fail(shape, std::string(what) + " spans more than a full turn");
+}
+
+}  // namespace vfs::detail

@@ -1,0 +1,51 @@
+// Disk, annulus or sector: x = c + ρ (cos φ e1 + sin φ e2).
+#include "geometry/disk.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "geometry/detail.h"
+
+namespace vfs {
+
+Disk::Disk(const Vec3& center, const Frame& frame, double radius, double inner_radius, double a0,
+           double a1)
+    : c_(center), f_(frame), r1_(radius), r0_(inner_radius), a0_(a0), a1_(a1) {
+  if (!detail::finite(center)) detail::fail("disk", "center is not finite");
+  detail::check_frame("disk", frame);
+  if (!detail::finite(radius) || !(radius > 0)) detail::fail("disk", "radius must be positive");
+  if (!detail::finite(inner_radius) || inner_radius < 0)
+    detail::fail("disk", "inner_radius must be non-negative");
+  if (!(inner_radius < radius)) detail::fail("disk", "inner_radius must be less than radius");
+  detail::check_angle_range("disk", "angles", a0, a1);
+}
+
+ParamBox Disk::domain() const { return {r0_, r1_, a0_, a1_}; }
+
+SurfacePoint Disk::eval(double rho, double phi) const {
+  const double c = std::cos(phi), s = std::sin(phi);
+  const Vec3 radial = c * f_.e1 + s * f_.e2;
+  return {c_ + rho * radial, radial, rho * (-s * f_.e1 + c * f_.e2)};
+}
+
+double Disk::area() const { return 0.5 * (a1_ - a0_) * (r1_ * r1_ - r0_ * r0_); }
+
+Bounds Disk::bounds(const ParamBox& box) const {
+  // Coordinate k is c_k + ρ A_k cos(φ − ψ_k): linear in ρ, so extreme at the
+  // box's ρ ends, and over φ extreme at the φ ends or where φ = ψ_k + mπ
+  // (the arc's extreme points). Those candidates give the exact box.
+  std::vector<double> phis{box.v0, box.v1};
+  for (int k = 0; k < 3; ++k)
+    if (f_.e1[k] != 0 || f_.e2[k] != 0)
+      detail::for_each_half_turn(std::atan2(f_.e2[k], f_.e1[k]), box.v0, box.v1,
+                                 [&](double p) { phis.push_back(p); });
+  detail::BoxBuilder bb;
+  for (double p : phis)
+    for (double r : {box.u0, box.u1}) bb.add(eval(r, p).x);
+  return bb.finish(c_.norm() + std::max({r1_, std::abs(box.u0), std::abs(box.u1)}));
+}
+
+NormalCone Disk::normal_cone(const ParamBox&) const { return {f_.axis, 0.0}; }  // planar
+
+}  // namespace vfs

@@ -1,0 +1,94 @@
+// Sphere zone: x = c + R (sin θ cos φ e1 + sin θ sin φ e2 + cos θ axis).
+#include "geometry/sphere.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "geometry/detail.h"
+
+namespace vfs {
+
+namespace {
+// Outward unit normal at (θ, φ), from the formula rather than x_θ × x_φ so
+// that it is defined at the poles too.
+Vec3 radial(const Frame& f, double theta, double phi) {
+  const double st = std::sin(theta);
+  return st * std::cos(phi) * f.e1 + st * std::sin(phi) * f.e2 + std::cos(theta) * f.axis;
+}
+}  // namespace
+
+Sphere::Sphere(const Vec3& center, const Frame& frame, double radius, double t0, double t1,
+               double p0, double p1)
+    : c_(center), f_(frame), R_(radius), t0_(t0), t1_(t1), p0_(p0), p1_(p1) {
+  if (!detail::finite(center)) detail::fail("sphere", "center is not finite");
+  detail::check_frame("sphere", frame);
+  if (!detail::finite(radius) || !(radius > 0)) detail::fail("sphere", "radius must be positive");
+  if (!detail::finite(t0) || !detail::finite(t1)) detail::fail("sphere", "theta is not finite");
+  // θ must lie in [0, π]; a rounding-sized overshoot (180° converted to
+  // radians) is clamped, anything more is an error.
+  const double slack = 1e-9;
+  if (t0 < -slack || t1 > detail::kPi + slack) detail::fail("sphere", "theta must lie in [0, 180] degrees");
+  t0_ = std::clamp(t0, 0.0, detail::kPi);
+  t1_ = std::clamp(t1, 0.0, detail::kPi);
+  if (!(t0_ < t1_)) detail::fail("sphere", "theta must be increasing (t0 < t1)");
+  detail::check_angle_range("sphere", "phi", p0, p1);
+}
+
+ParamBox Sphere::domain() const { return {t0_, t1_, p0_, p1_}; }
+
+SurfacePoint Sphere::eval(double theta, double phi) const {
+  const double st = std::sin(theta), ct = std::cos(theta);
+  const double sp = std::sin(phi), cp = std::cos(phi);
+  return {c_ + R_ * (st * cp * f_.e1 + st * sp * f_.e2 + ct * f_.axis),
+          R_ * (ct * cp * f_.e1 + ct * sp * f_.e2 - st * f_.axis),
+          (R_ * st) * (-sp * f_.e1 + cp * f_.e2)};
+}
+
+double Sphere::area() const { return R_ * R_ * (p1_ - p0_) * (std::cos(t0_) - std::cos(t1_)); }
+
+Bounds Sphere::bounds(const ParamBox& box) const {
+  // Coordinate k is c_k + R (sin θ B_k(φ) + cos θ a_k), B_k(φ) = A_k cos(φ − ψ_k).
+  // Its extremes over the box are at corners, on an edge where the 1-D
+  // sinusoid peaks, or inside where both partials vanish. All of them have
+  // φ ∈ {φ ends} ∪ {ψ_k + mπ} and, for that φ, θ ∈ {θ ends} ∪ {atan2(B_k, a_k) + mπ}.
+  // Evaluating every such candidate gives the exact box.
+  const double ta = box.u0, tb = box.u1, pa = box.v0, pb = box.v1;
+  std::vector<double> phis{pa, pb};
+  for (int k = 0; k < 3; ++k)
+    if (f_.e1[k] != 0 || f_.e2[k] != 0)
+      detail::for_each_half_turn(std::atan2(f_.e2[k], f_.e1[k]), pa, pb,
+                                 [&](double p) { phis.push_back(p); });
+  detail::BoxBuilder bb;
+  for (double p : phis) {
+    std::vector<double> thetas{ta, tb};
+    for (int k = 0; k < 3; ++k) {
+      const double b = f_.e1[k] * std::cos(p) + f_.e2[k] * std::sin(p);
+      if (b != 0 || f_.axis[k] != 0)
+        detail::for_each_half_turn(std::atan2(b, f_.axis[k]), ta, tb,
+                                   [&](double t) { thetas.push_back(t); });
+    }
+    for (double t : thetas) bb.add(eval(t, p).x);
+  }
+  return bb.finish(c_.norm() + R_);
+}
+
+NormalCone Sphere::normal_cone(const ParamBox& box) const {
+  // Axis: the normal n_c at the box centre (θc, φc). The angle to n(θ, φ) grows
+  // as n·n_c = sin θ sin θc cos(φ − φc) + cos θ cos θc falls; sin θ sin θc ≥ 0,
+  // so the worst φ is an end (|φ − φc| = Δφ/2). There n·n_c = Cs sin θ + Cc cos θ,
+  // a sinusoid in θ whose minimum is at a θ end or at atan2(Cs, Cc) + mπ.
+  // The largest angle is taken over those candidates: exact, not sampled.
+  const double ta = box.u0, tb = box.u1, pa = box.v0, pb = box.v1;
+  const double tc = 0.5 * (ta + tb), pc = 0.5 * (pa + pb);
+  const Vec3 axis = radial(f_, tc, pc);
+  const double cs = std::sin(tc) * std::cos(0.5 * (pb - pa)), cc = std::cos(tc);
+  std::vector<double> thetas{ta, tb};
+  detail::for_each_half_turn(std::atan2(cs, cc), ta, tb, [&](double t) { thetas.push_back(t); });
+  double half = 0;
+  for (double t : thetas)
+    for (double p : {pa, pb}) half = std::max(half, detail::angle_between(axis, radial(f_, t, p)));
+  return {axis, std::min(detail::kPi, half + detail::kAngleMargin)};
+}
+
+}  // namespace vfs
