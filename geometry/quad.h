@@ -13,6 +13,7 @@ class Quad final : public Shape {
   SurfacePoint eval(double s, double t) const override;
   double area() const override;  // exact if planar, else quadrature to ~1e-15
   bool planar() const override { return planar_; }
+  bool hull_is_corners() const override { return true; }
   Bounds bounds(const ParamBox& box) const override;
   // Added: exact from the corner normals (x_s × x_t is affine in (s, t)).
   NormalCone normal_cone(const ParamBox& box) const override;

@@ -10,6 +10,7 @@ class Rectangle final : public Shape {
   SurfacePoint eval(double s, double t) const override;
   double area() const override;
   bool planar() const override { return true; }
+  bool hull_is_corners() const override { return true; }
   Bounds bounds(const ParamBox& box) const override;
   NormalCone normal_cone(const ParamBox& box) const override;
  private:

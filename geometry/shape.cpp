@@ -96,4 +96,9 @@ NormalCone Shape::normal_cone(const ParamBox& box) const {
   return {orientation() * axis, half};
 }
 
+std::pair<Vec3, double> Shape::bounding_ball(const ParamBox& box) const {
+  const Bounds b = bounds(box);
+  return {0.5 * (b.lo + b.hi), 0.5 * (b.hi - b.lo).norm()};
+}
+
 }  // namespace vfs

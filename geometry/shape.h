@@ -3,6 +3,7 @@
 // answers these few questions; the solver only ever sees this interface (and,
 // in its hot loop, arrays of points sampled from it).
 #include <string>
+#include <utility>
 
 #include "geometry/vec3.h"
 
@@ -44,8 +45,15 @@ class Shape {
   virtual double area() const = 0;
   // True when the shape lies in one plane (lets the solver use exact formulas).
   virtual bool planar() const { return false; }
+  // True when the image of any parameter box lies in the convex hull of its
+  // four corner points (affine and bilinear maps): lets the solver bound a
+  // region by 4 points instead of its bounding box.
+  virtual bool hull_is_corners() const { return false; }
   // Conservative bounds of the image of `box`.
   virtual Bounds bounds(const ParamBox& box) const;
+  // A ball (centre, radius) containing the image of `box`; by default the
+  // ball around bounds(box).
+  virtual std::pair<Vec3, double> bounding_ball(const ParamBox& box) const;
   // A cone containing every front unit normal over `box`.
   virtual NormalCone normal_cone(const ParamBox& box) const;
 

@@ -91,4 +91,10 @@ NormalCone Sphere::normal_cone(const ParamBox& box) const {
   return {axis, std::min(detail::kPi, half + detail::kAngleMargin)};
 }
 
+std::pair<Vec3, double> Sphere::bounding_ball(const ParamBox& box) const {
+  auto ball = Shape::bounding_ball(box);
+  if (R_ < ball.second) ball = {c_, R_};
+  return ball;
+}
+
 }  // namespace vfs

@@ -1,0 +1,73 @@
+// vfsolve: thermal-radiation view factors (SPEC §1 command line).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/commands.h"
+#include "io/scene.h"
+
+int main(int argc, char** argv) {
+  using namespace vfs::app;
+  CLI::App cli{"vfsolve — view factors between parametric surfaces"};
+  cli.require_subcommand(1);
+
+  RunArgs run_args;
+  auto* run_cmd = cli.add_subcommand("run", "compute view factors of a scene");
+  run_cmd->add_option("scene", run_args.scene, "scene file (YAML or JSON)")->required();
+  run_cmd->add_option("-o,--output", run_args.output, "result file (HDF5)")->required();
+  run_cmd->add_option("--tol", run_args.tol, "target absolute error of each view factor")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--order", run_args.order, "fixed Gauss order (no adaptivity)")
+      ->check(CLI::Range(1, 256));
+  run_cmd->add_option("--threads", run_args.threads, "OpenMP threads")->check(CLI::Range(1, 4096));
+  run_cmd->add_option("--enforce", run_args.enforce, "none|reciprocity|closure")
+      ->check(CLI::IsMember({"none", "reciprocity", "closure"}));
+  run_cmd->add_option("--obstruction", run_args.obstruction, "auto|on|off")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+  run_cmd->add_option("--enclosure", run_args.enclosure, "auto|true|false")
+      ->check(CLI::IsMember({"auto", "true", "false"}));
+  run_cmd->add_flag("-q,--quiet", run_args.quiet, "no progress output");
+
+  CheckArgs check_args;
+  auto* check_cmd = cli.add_subcommand("check", "reciprocity / closure report of a result file");
+  check_cmd->add_option("file", check_args.file, "result file (HDF5)")->required();
+  check_cmd->add_option("--max-error", check_args.max_error,
+                        "exit 1 if a residual exceeds this (default: the file's tolerance)")
+      ->check(CLI::NonNegativeNumber);
+
+  std::string radiate_file, radiate_scene;
+  auto* radiate_cmd = cli.add_subcommand("radiate", "grey-body heat exchange (not yet available)");
+  radiate_cmd->add_option("file", radiate_file)->required();
+  radiate_cmd->add_option("-s,--scene", radiate_scene);
+
+  ValidateArgs validate_args;
+  auto* validate_cmd = cli.add_subcommand("validate", "run the analytic validation suite");
+  validate_cmd->add_flag("--quick", validate_args.quick, "one tolerance (1e-6) only");
+  validate_cmd->add_option("--data", validate_args.data, "validation folder");
+  validate_cmd->add_option("--csv", validate_args.csv, "also write the table as CSV");
+  validate_cmd->add_option("--threads", validate_args.threads)->check(CLI::Range(1, 4096));
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return 2;
+  }
+  try {
+    if (*run_cmd) return run(run_args);
+    if (*check_cmd) return check(check_args);
+    if (*validate_cmd) return validate(validate_args);
+    if (*radiate_cmd) {
+      fmt::print(stderr, "vfsolve radiate: not available in this version yet\n");
+      return 2;
+    }
+  } catch (const vfs::InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,33 @@
+#pragma once
+// A scene in, a checked view-factor result out: patches, assembly,
+// enforcement, residuals and per-surface factors.
+#include <string>
+#include <vector>
+
+#include "io/result.h"
+#include "io/scene.h"
+
+namespace vfs {
+
+struct ComputeOptions {
+  SolverSettings solver;  // the scene's, with the command line's overrides applied
+  int threads = 0;        // 0: OpenMP's default
+  bool progress = false;
+};
+
+struct ComputeReport {
+  double raw_max_closure = 0.0;  // before enforcement
+  bool enclosure = false;
+  bool scaled = false;
+  int scaling_iterations = 0;
+  double scaling_max_relative_change = 0.0;
+  std::string worst_closure_patch;  // "surface[k]"
+  std::string worst_reciprocity_pair;
+  int64_t pairs_culled = 0;
+  std::vector<std::string> hard_surface_pairs;  // "a — b" for pairs flagged hard
+};
+
+ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& options,
+                                      ComputeReport* report = nullptr);
+
+}  // namespace vfs

@@ -1,0 +1,256 @@
+#include "solver/pair_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "solver/kernel.h"
+#include "solver/point_set.h"
+#include "solver/point_to_region.h"
+
+namespace vfs {
+namespace {
+
+// Above these orders subdividing is cheaper: the smooth kernel costs n⁴
+// evaluations; the cut-resolving one about n³ and loses its structure (a
+// whole sphere's smooth visible cap) when split, so it goes higher.
+constexpr int kMaxSmoothOrder = 8;
+constexpr int kMaxPartialOrder = 32;
+constexpr int kStartPartialOrder = 8;
+constexpr double kBandFraction = 1.0 / 16;
+constexpr int kMinInnerOrder = 12;
+constexpr double kRuleConstant = 10.0;
+
+// Gauss order from the distance/size rule: error ≈ C ρ^(−2n) relative to the
+// pair's magnitude, ρ = δ + √(1 + δ²), δ = 2 d / h.
+// Size of the exchange area of two regions at distance ~gap.
+double magnitude(const Region& a, const Region& b, double gap) {
+  const double dc = std::max((a.center - b.center).norm(), gap);
+  return a.area * b.area / (std::numbers::pi * dc * dc);
+}
+
+// The rule for one region seen from points at distance `gap`, to relative
+// accuracy `rel`.
+int inner_rule_order(const Region& r, double gap, double rel) {
+  if (gap <= 0) return kMaxPartialOrder;
+  const double delta = 2.0 * gap / std::max(r.len_u, r.len_v);
+  const double rho = delta + std::sqrt(1.0 + delta * delta);
+  const double ratio = kRuleConstant / rel;
+  if (ratio <= 1.0) return 1;
+  return int(std::ceil(std::log(ratio) / (2.0 * std::log(rho))));
+}
+
+int rule_order(const Region& a, const Region& b, double gap, double budget) {
+  if (gap <= 0) return kMaxPartialOrder + 1;
+  // h: the longest side of either region (Gauss runs along sides).
+  const double h = std::max({a.len_u, a.len_v, b.len_u, b.len_v});
+  const double delta = 2.0 * gap / h;
+  const double rho = delta + std::sqrt(1.0 + delta * delta);
+  const double ratio = kRuleConstant * magnitude(a, b, gap) / budget;
+  if (ratio <= 1.0) return 1;
+  return std::max(1, int(std::ceil(std::log(ratio) / (2.0 * std::log(rho)))));
+}
+
+double smooth_pair(const Region& a, const Region& b, int order, int64_t& evals) {
+  PointSet pa, pb;
+  sample_box(*a.shape, a.sign, a.box, order, order, pa);
+  sample_box(*b.shape, b.sign, b.box, order, order, pb);
+  evals += int64_t(pa.size()) * pb.size();
+  return kernel_sum(pa, pb);
+}
+
+// How a pair is integrated: plain tensor Gauss when every point pair faces
+// each other, else outer Gauss over one side and the cut-resolving inner
+// integral over the other. The outer side is one whose own cosine never
+// changes sign (then the outer integrand only varies smoothly), else the
+// smaller one.
+struct Plan {
+  bool smooth = true;
+  bool outer_is_a = true;
+  bool outer_faces_all = false;  // the outer side's cosine never changes sign
+  int inner_order = 8;            // of the cut-resolving inner integral
+};
+
+Plan plan_for(const Region& a, const Region& b, Facing& overall) {
+  const Facing ab = side_facing(a, b);
+  const Facing ba = ab == Facing::none ? Facing::none : side_facing(b, a);
+  Plan p;
+  overall = (ab == Facing::none || ba == Facing::none) ? Facing::none
+            : (ab == Facing::all && ba == Facing::all) ? Facing::all
+                                                       : Facing::partial;
+  p.smooth = overall == Facing::all;
+  if (ab == Facing::all) p.outer_is_a = true, p.outer_faces_all = true;
+  else if (ba == Facing::all) p.outer_is_a = false, p.outer_faces_all = true;
+  else p.outer_is_a = a.area <= b.area;
+  return p;
+}
+
+// Which side to split when a pair needs it. Smooth pairs: the larger. Partly
+// back-facing pairs: keep the inner side whole where possible — its visible
+// part is resolved exactly, and a whole closed inner surface (a sphere) makes
+// the outer integrand smooth. So split the outer side, unless it faces all
+// of the inner and is much smaller than it.
+bool split_a_side(const Region& a, const Region& b, const Plan& plan) {
+  if (plan.smooth) return a.radius >= b.radius;
+  const Region& outer = plan.outer_is_a ? a : b;
+  const Region& inner = plan.outer_is_a ? b : a;
+  const bool split_outer = !plan.outer_faces_all || outer.radius >= 0.5 * inner.radius;
+  return split_outer == plan.outer_is_a;
+}
+
+double pair_at_order(const Region& a, const Region& b, const Plan& plan, int order, int64_t& evals) {
+  if (plan.smooth) return smooth_pair(a, b, order, evals);
+  return plan.outer_is_a ? partial_pair(a, b, order, plan.inner_order, evals)
+                         : partial_pair(b, a, order, plan.inner_order, evals);
+}
+
+struct Recursion {
+  const PairLimits& limits;
+  PairEstimate total;
+  // Work done, in smooth-kernel evaluations: a cut-resolving evaluation
+  // (a shape evaluation each) costs about eight of them.
+  int64_t work = 0;
+
+  bool out_of_evaluations() const { return work >= limits.max_evaluations; }
+  void count(const Plan& plan, int64_t evaluations) { work += evaluations * (plan.smooth ? 1 : 8); }
+
+  // A leaf that cannot be certified: best effort at the highest rule order,
+  // its error estimated by the difference to a lower order.
+  void uncertified_leaf(const Region& a, const Region& b, const Plan& plan) {
+    PairEstimate e;
+    const int n = kMaxSmoothOrder;
+    const double hi = pair_at_order(a, b, plan, n, e.evaluations);
+    const double lo = pair_at_order(a, b, plan, n - 2, e.evaluations);
+    e.value = hi;
+    // Nothing certifies this leaf: claim no digit of it.
+    e.error = std::max(std::abs(hi - lo), std::abs(hi));
+    e.hard = true;
+    count(plan, e.evaluations);
+    total.add(e);
+  }
+
+  void split_and_recurse(const Region& a, const Region& b, bool split_a, double budget, int depth,
+                         int touching_depth) {
+    Region c1, c2;
+    split_region(split_a ? a : b, c1, c2);
+    const Region& other = split_a ? b : a;
+    run(c1, other, 0.5 * budget, depth + 1, touching_depth);
+    run(c2, other, 0.5 * budget, depth + 1, touching_depth);
+  }
+
+  void run(const Region& a, const Region& b, double budget, int depth, int touching_depth) {
+    Facing facing;
+    Plan plan = plan_for(a, b, facing);
+    if (facing == Facing::none) return;
+    const bool split_a = split_a_side(a, b, plan);
+    const double bound = distance_lower_bound(a, b);
+    // Where the bounds overlap (touching, or one region around the other)
+    // the samples tell touching from merely enclosing.
+    const double gap = bound > 0 ? bound : 0.8 * sampled_distance(a, b);
+    if (bound <= 0) ++touching_depth;
+    const bool may_split = depth < limits.max_depth &&
+                           touching_depth <= limits.max_touching_depth && !out_of_evaluations();
+    // Both sides partly back-facing: the outer integrand has kinks along
+    // curves (where the outer point's tangent plane grazes the inner side),
+    // which no order resolves. Split the outer side until its parts face all
+    // of the inner side, or are small against their distance.
+    if (!plan.smooth && !plan.outer_faces_all && may_split) {
+      const Region& outer = plan.outer_is_a ? a : b;
+      if (outer.radius > kBandFraction * (a.center - b.center).norm())
+        return split_and_recurse(a, b, split_a, budget, depth, touching_depth);
+    }
+    // A partial pair is split before trying only when the rule's order is
+    // far beyond what raising the order can reach.
+    const int max_order = plan.smooth ? kMaxSmoothOrder : 2 * kMaxPartialOrder;
+    const int n = std::max(plan.smooth ? 1 : 4, rule_order(a, b, gap, budget));
+    if (n > max_order) {
+      if (may_split) return split_and_recurse(a, b, split_a, budget, depth, touching_depth);
+      return uncertified_leaf(a, b, plan);
+    }
+    // The inner integral is held to a tenth of the budget by the rule alone,
+    // so that the nested estimate below measures the outer rule's error.
+    if (!plan.smooth) {
+      const Region& inner = plan.outer_is_a ? b : a;
+      // +4: the cut's substitutions cost the inner rule some of its rate.
+      const int rule = inner_rule_order(inner, gap, budget / (10.0 * magnitude(a, b, gap))) + 4;
+      plan.inner_order = std::clamp(rule, kMinInnerOrder, kMaxPartialOrder);
+    }
+    PairEstimate e;
+    // Smooth pairs: the rule's order and the next but one. Partly
+    // back-facing pairs: the rule is pessimistic for them (a whole visible
+    // cap is smooth), so start lower and raise the order until two agree.
+    const int step = plan.smooth ? 2 : 4;
+    int order = plan.smooth ? n : std::min(n, kStartPartialOrder);
+    double lo = pair_at_order(a, b, plan, order, e.evaluations);
+    double hi = pair_at_order(a, b, plan, order + step, e.evaluations);
+    while (!plan.smooth && 16.0 * std::abs(hi - lo) > budget && order + 2 * step <= kMaxPartialOrder) {
+      order += step;
+      lo = hi;
+      hi = pair_at_order(a, b, plan, order + step, e.evaluations);
+    }
+    e.value = hi;
+    // The nested difference bounds a smooth pair's error well. Kinks left in
+    // a partly back-facing pair's outer integrand make convergence uneven
+    // (DESIGN.md §1: a difference test alone can pass falsely): widen it.
+    const double safety = plan.smooth ? 1.0 : plan.outer_faces_all ? 4.0 : 16.0;
+    e.error = safety * std::abs(hi - lo);
+    count(plan, e.evaluations);
+    if (e.error > budget && may_split) {
+      total.evaluations += e.evaluations;
+      return split_and_recurse(a, b, split_a, budget, depth, touching_depth);
+    }
+    e.hard = e.error > budget;
+    total.add(e);
+  }
+};
+
+}  // namespace
+
+PairEstimate integrate_pair(const Region& a, const Region& b, double budget,
+                            const PairLimits& limits) {
+  Recursion r{limits, {}};
+  r.run(a, b, budget, 0, 0);
+  return r.total;
+}
+
+PairEstimate integrate_self(const Region& a, double budget, const PairLimits& limits) {
+  // S(P, P) = S(P1, P1) + S(P2, P2) + 2 S(P1, P2), down to a few levels; the
+  // leaves' self terms by Gauss with coincident nodes skipped.
+  constexpr int kSelfLevels = 3;
+  // Self-views are not certified yet: keep their cost bounded.
+  PairLimits cross_limits = limits;
+  cross_limits.max_touching_depth = std::min(limits.max_touching_depth, 4);
+  cross_limits.max_evaluations = limits.max_evaluations / 10;
+  PairEstimate total;
+  struct Item { Region r; int level; };
+  std::vector<Item> stack{{a, 0}};
+  const double leaf_budget = budget / (1 << kSelfLevels);
+  while (!stack.empty()) {
+    Item it = stack.back();
+    stack.pop_back();
+    if (it.level == kSelfLevels) {
+      PairEstimate e;
+      const double hi = smooth_pair(it.r, it.r, kMaxSmoothOrder, e.evaluations);
+      const double lo = smooth_pair(it.r, it.r, kMaxSmoothOrder - 2, e.evaluations);
+      e.value = hi, e.error = std::abs(hi - lo), e.hard = true;
+      total.add(e);
+      continue;
+    }
+    Region c1, c2;
+    split_region(it.r, c1, c2);
+    PairEstimate cross = integrate_pair(c1, c2, 0.25 * leaf_budget, cross_limits);
+    cross.value *= 2, cross.error *= 2, cross.hard = true;
+    total.add(cross);
+    stack.push_back({c1, it.level + 1});
+    stack.push_back({c2, it.level + 1});
+  }
+  return total;
+}
+
+PairEstimate fixed_order_pair(const Region& a, const Region& b, int order) {
+  PairEstimate e;
+  e.value = smooth_pair(a, b, order, e.evaluations);
+  return e;
+}
+
+}  // namespace vfs

@@ -1,0 +1,68 @@
+#include "solver/patches.h"
+
+#include "solver/gauss_legendre.h"
+
+namespace vfs {
+
+namespace {
+
+void measure(const Shape& shape, double sign, const ParamBox& box, Patch& p) {
+  // 24-point Gauss per direction: the parametrisations are smooth on a patch,
+  // so area and centroid come out to round-off.
+  const GaussRule& g = gauss_legendre(24);
+  double area = 0.0;
+  Vec3 moment = Vec3::Zero();
+  for (int a = 0; a < 24; ++a)
+    for (int b = 0; b < 24; ++b) {
+      const SurfacePoint s = shape.eval(box.u0 + g.x[a] * box.du(), box.v0 + g.x[b] * box.dv());
+      const double dA = g.w[a] * g.w[b] * s.xu.cross(s.xv).norm();
+      area += dA;
+      moment += dA * s.x;
+    }
+  area *= box.du() * box.dv();
+  moment *= box.du() * box.dv();
+  p.area = area;
+  p.centroid = area > 0 ? Vec3(moment / area) : shape.eval(0.5 * (box.u0 + box.u1), 0.5 * (box.v0 + box.v1)).x;
+  const SurfacePoint c = shape.eval(0.5 * (box.u0 + box.u1), 0.5 * (box.v0 + box.v1));
+  const Vec3 n = sign * c.xu.cross(c.xv);
+  p.normal = n.norm() > 0 ? Vec3(n.normalized()) : p.region.cone.axis.normalized();
+}
+
+}  // namespace
+
+bool surface_sees_itself(const Surface& s) {
+  bool planar = true;
+  for (const auto& piece : s.pieces) planar = planar && piece->planar();
+  if (planar) return false;
+  const bool convex_type = s.type == "sphere" || s.type == "cylinder" || s.type == "cone";
+  return !(convex_type && !s.flip);
+}
+
+PatchLayout make_patches(const Scene& scene) {
+  PatchLayout out;
+  for (size_t si = 0; si < scene.surfaces.size(); ++si) {
+    const Surface& s = scene.surfaces[si];
+    out.first_patch.push_back(int(out.patches.size()));
+    out.patch_count.push_back(s.patch_count());
+    if (s.blocker) continue;
+    for (size_t pi = 0; pi < s.pieces.size(); ++pi) {
+      const Shape& shape = *s.pieces[pi];
+      const double sign = s.normal_sign(int(pi));
+      const ParamBox d = shape.domain();
+      for (int j = 0; j < s.nv; ++j)
+        for (int i = 0; i < s.nu; ++i) {
+          const ParamBox box{d.u0 + d.du() * i / s.nu, d.u0 + d.du() * (i + 1) / s.nu,
+                             d.v0 + d.dv() * j / s.nv, d.v0 + d.dv() * (j + 1) / s.nv};
+          Patch p;
+          p.surface = int(si);
+          p.piece = int(pi);
+          p.region = make_region(shape, sign, box);
+          measure(shape, sign, box, p);
+          out.patches.push_back(p);
+        }
+    }
+  }
+  return out;
+}
+
+}  // namespace vfs

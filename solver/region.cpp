@@ -1,0 +1,141 @@
+#include "solver/region.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <tuple>
+
+namespace vfs {
+namespace {
+
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+Region make_region(const Shape& shape, double sign, const ParamBox& box) {
+  Region r;
+  r.shape = &shape;
+  r.sign = sign;
+  r.box = box;
+  r.planar = shape.planar();
+  r.aabb = shape.bounds(box);
+  std::tie(r.center, r.radius) = shape.bounding_ball(box);
+  // The shape's cone already holds its orientation; only `flip` remains.
+  r.cone = shape.normal_cone(box);
+  if (sign * shape.orientation() < 0) r.cone.axis = -r.cone.axis;
+  // Area and extents from a 2×2 Gauss sample: estimates only.
+  const double g = 0.5 / std::sqrt(3.0);
+  double area = 0, lu = 0, lv = 0;
+  for (double a : {0.5 - g, 0.5 + g})
+    for (double b : {0.5 - g, 0.5 + g}) {
+      const SurfacePoint s = shape.eval(box.u0 + a * box.du(), box.v0 + b * box.dv());
+      area += 0.25 * s.xu.cross(s.xv).norm();
+      lu += 0.25 * s.xu.norm();
+      lv += 0.25 * s.xv.norm();
+    }
+  r.area = area * box.du() * box.dv();
+  r.len_u = lu * box.du();
+  r.len_v = lv * box.dv();
+  r.anchor = shape.eval(box.u0 + 0.5 * box.du(), box.v0 + 0.5 * box.dv()).x;
+  if (shape.hull_is_corners()) {
+    r.hull_size = 4;
+    int k = 0;
+    for (double u : {box.u0, box.u1})
+      for (double v : {box.v0, box.v1}) r.hull[k++] = shape.eval(u, v).x;
+    // The corners' own bounding sphere is tighter than the box's.
+    const Vec3 c = 0.25 * (r.hull[0] + r.hull[1] + r.hull[2] + r.hull[3]);
+    double rad = 0;
+    for (int j = 0; j < 4; ++j) rad = std::max(rad, (r.hull[j] - c).norm());
+    if (rad < r.radius) r.center = c, r.radius = rad;
+  } else {
+    r.hull_size = 8;
+    for (int c = 0; c < 8; ++c)
+      r.hull[c] = Vec3((c & 1) ? r.aabb.hi.x() : r.aabb.lo.x(), (c & 2) ? r.aabb.hi.y() : r.aabb.lo.y(),
+                       (c & 4) ? r.aabb.hi.z() : r.aabb.lo.z());
+  }
+  return r;
+}
+
+void split_region(const Region& r, Region& first, Region& second) {
+  ParamBox a = r.box, b = r.box;
+  if (r.len_u >= r.len_v) {
+    const double m = 0.5 * (r.box.u0 + r.box.u1);
+    a.u1 = m, b.u0 = m;
+  } else {
+    const double m = 0.5 * (r.box.v0 + r.box.v1);
+    a.v1 = m, b.v0 = m;
+  }
+  first = make_region(*r.shape, r.sign, a);
+  second = make_region(*r.shape, r.sign, b);
+}
+
+double distance_lower_bound(const Region& a, const Region& b) {
+  const double spheres = (a.center - b.center).norm() - a.radius - b.radius;
+  const Vec3 gap = (a.aabb.lo - b.aabb.hi).cwiseMax(b.aabb.lo - a.aabb.hi).cwiseMax(0.0);
+  return std::max(spheres, gap.norm());
+}
+
+double sampled_distance(const Region& a, const Region& b) {
+  constexpr int K = 6;
+  Vec3 pa[K * K], pb[K * K];
+  for (int i = 0; i < K; ++i)
+    for (int j = 0; j < K; ++j) {
+      const double s = (i + 0.5) / K, t = (j + 0.5) / K;
+      pa[i * K + j] = a.shape->eval(a.box.u0 + s * a.box.du(), a.box.v0 + t * a.box.dv()).x;
+      pb[i * K + j] = b.shape->eval(b.box.u0 + s * b.box.du(), b.box.v0 + t * b.box.dv()).x;
+    }
+  double best = 1e300;
+  for (const Vec3& x : pa)
+    for (const Vec3& y : pb) best = std::min(best, (x - y).squaredNorm());
+  return std::sqrt(best);
+}
+
+Facing side_facing(const Region& a, const Region& b) {
+  if (a.planar) {
+    // Exact: which side of a's plane b's hull points lie on.
+    const Vec3 n = a.cone.axis.normalized();
+    const Vec3& p0 = a.anchor;
+    double lo = 1e300, hi = -1e300;
+    for (int k = 0; k < b.hull_size; ++k) {
+      const double s = n.dot(b.hull[k] - p0);
+      lo = std::min(lo, s), hi = std::max(hi, s);
+    }
+    if (b.planar) {
+      // b lies in its plane within its ball: within a disk of the same radius
+      // around the ball centre's projection. Exact for parallel planes.
+      const Vec3 nb = b.cone.axis.normalized();
+      const Vec3 c = b.center - nb * nb.dot(b.center - b.anchor);
+      const double mid = n.dot(c - p0), half = b.radius * (n - nb * n.dot(nb)).norm();
+      lo = std::max(lo, mid - half), hi = std::min(hi, mid + half);
+    }
+    const double eps = 1e-12 * (a.radius + b.radius + (a.center - b.center).norm());
+    if (hi <= eps) return Facing::none;
+    if (lo >= -eps) return Facing::all;
+    return Facing::partial;
+  }
+  const Vec3 d = b.center - a.center;
+  const double dist = d.norm();
+  const double reach = a.radius + b.radius;
+  if (dist <= reach) return Facing::partial;
+  // Directions from a to b lie in a cone of half-angle beta around d; a's
+  // normals within its cone's half-angle of the cone's axis.
+  const double beta = std::asin(std::min(1.0, reach / dist));
+  const double t = angle_between(a.cone.axis, d);
+  const double spread = a.cone.half_angle + beta;
+  const double half_pi = 0.5 * std::numbers::pi;
+  if (t - spread >= half_pi) return Facing::none;
+  if (t + spread < half_pi) return Facing::all;
+  return Facing::partial;
+}
+
+Facing classify_facing(const Region& a, const Region& b) {
+  const Facing ab = side_facing(a, b);
+  if (ab == Facing::none) return Facing::none;
+  const Facing ba = side_facing(b, a);
+  if (ba == Facing::none) return Facing::none;
+  return ab == Facing::all && ba == Facing::all ? Facing::all : Facing::partial;
+}
+
+}  // namespace vfs

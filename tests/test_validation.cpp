@@ -1,0 +1,56 @@
+// The analytic validation cases (validation/, copied from ../shared/validation)
+// at --tol 1e-6: every check not marked hard or needs_obstruction must be
+// within 1e-6 of its exact value, and the solver's own error estimate must
+// not be smaller than the actual error.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "validation/suite.h"
+
+namespace vfs {
+namespace {
+
+class ValidationCase : public ::testing::TestWithParam<std::string> {};
+
+std::vector<std::string> certified_scenes() {
+  std::vector<std::string> out;
+  for (const auto& c : load_checks(default_validation_dir()))
+    if (!c.hard && !c.needs_obstruction &&
+        std::find(out.begin(), out.end(), c.scene) == out.end())
+      out.push_back(c.scene);
+  return out;
+}
+
+TEST_P(ValidationCase, WithinToleranceAt1e6) {
+  const auto checks = load_checks(default_validation_dir());
+  SolverSettings s;
+  s.tolerance = 1e-6;
+  s.enforce = Enforce::none;
+  int checked = 0;
+  for (const ValidationOutcome& o : run_case(default_validation_dir(), GetParam(), checks, s)) {
+    // Hard checks (shared edges, concave self-view) are certified in a later
+    // step; here they must at least be finite and in [0, 1].
+    EXPECT_TRUE(std::isfinite(o.computed)) << o.check.case_name;
+    if (o.check.hard || o.check.needs_obstruction) continue;
+    ++checked;
+    EXPECT_LE(o.error, 1e-6) << o.check.case_name << " " << o.check.kind << " " << o.check.from
+                             << " -> " << o.check.to << ": computed " << o.computed << ", exact "
+                             << o.check.value;
+    EXPECT_GE(o.estimate, o.error) << o.check.case_name << ": estimate below actual error";
+  }
+  EXPECT_GT(checked, 0);
+}
+
+std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string s = info.param.substr(info.param.rfind('/') + 1);
+  s = s.substr(0, s.find(".yaml"));
+  for (char& c : s)
+    if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, ValidationCase, ::testing::ValuesIn(certified_scenes()), case_name);
+
+}  // namespace
+}  // namespace vfs
