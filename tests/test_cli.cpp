@@ -1,0 +1,170 @@
+// The `vfsolve` command line end to end: exit status, messages, files
+// written only when complete, the SPEC §3 layout as h5py sees it, and the
+// same datasets whatever the thread count.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "io/result_file.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CommandResult {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult vfsolve(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / ("vfsolve_cli_" + std::to_string(::getpid()) + ".log");
+  const std::string cmd = std::string(VFSOLVE_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::remove(log);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vfsolve_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+const char* kTwoSquares = R"(
+surfaces:
+  - name: lower
+    type: rectangle
+    origin: [0, 0, 0]
+    u: [1, 0, 0]
+    v: [0, 1, 0]
+    patches: [2, 2]
+  - name: upper
+    type: rectangle
+    origin: [0, 0, 1]
+    u: [0, 1, 0]
+    v: [1, 0, 0]
+    patches: [2, 2]
+)";
+
+TEST_F(Cli, RunWritesTheResultAndSummarises) {
+  const std::string scene = write("two.yaml", kTwoSquares);
+  const CommandResult r = vfsolve("run " + scene + " -o " + path("out.h5"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("patches 8"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("max reciprocity error"), std::string::npos) << r.output;
+  const vfs::ViewFactorResult res = vfs::read_result(path("out.h5"));
+  // Aligned unit squares at distance 1 (Howell C-11).
+  EXPECT_NEAR(res.surface_view_factors(0, 1), 0.19982489569838738, 1e-6);
+  EXPECT_EQ(res.enclosure, 0);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+}
+
+TEST_F(Cli, H5pyFindsEverySpecDataset) {
+  if (std::system("/usr/bin/python3 -c 'import h5py, numpy' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-h5py not installed";
+  const std::string scene = std::string(VFSOLVE_SOURCE_DIR) + "/examples/seed_sphere_in_cube.yaml";
+  ASSERT_EQ(vfsolve("run " + scene + " -o " + path("cube.h5") + " --quiet").status, 0);
+  const std::string cmd = std::string("/usr/bin/python3 ") + VFSOLVE_SOURCE_DIR +
+                          "/scripts/check_h5_layout.py " + path("cube.h5") + " > /dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+TEST_F(Cli, BadSceneExits2NamingFileSurfaceAndFieldAndWritesNothing) {
+  const std::string scene = write("bad.yaml", R"(
+surfaces:
+  - name: floor
+    type: rectangle
+    origin: [0, 0, 0]
+    u: [1, 0, 0]
+    v: [0, 1, 0]
+    colour: red
+)");
+  const CommandResult r = vfsolve("run " + scene + " -o " + path("out.h5"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("bad.yaml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("floor"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("colour"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(path("out.h5")));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 1);
+}
+
+TEST_F(Cli, FailedRunLeavesAnExistingResultUntouched) {
+  const std::string good = write("two.yaml", kTwoSquares);
+  ASSERT_EQ(vfsolve("run " + good + " -o " + path("out.h5") + " -q").status, 0);
+  const auto before = fs::last_write_time(path("out.h5"));
+  const auto size = fs::file_size(path("out.h5"));
+  const std::string bad = write("bad.yaml", "surfaces:\n  - name: x\n    type: sphere\n    center: [0, 0, 0]\n    radius: -1\n");
+  EXPECT_EQ(vfsolve("run " + bad + " -o " + path("out.h5")).status, 2);
+  EXPECT_EQ(fs::last_write_time(path("out.h5")), before);
+  EXPECT_EQ(fs::file_size(path("out.h5")), size);
+}
+
+TEST_F(Cli, MissingSceneAndBadOptionsExit2) {
+  const CommandResult missing = vfsolve("run " + path("nope.yaml") + " -o " + path("out.h5"));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("nope.yaml"), std::string::npos) << missing.output;
+  const std::string scene = write("two.yaml", kTwoSquares);
+  for (const std::string opt : {"--tol -1", "--tol abc", "--order 0", "--enforce sometimes",
+                                "--threads 0", "--obstruction maybe", "--bogus"}) {
+    const CommandResult r = vfsolve("run " + scene + " -o " + path("out.h5") + " " + opt);
+    EXPECT_EQ(r.status, 2) << opt << ": " << r.output;
+    EXPECT_FALSE(fs::exists(path("out.h5"))) << opt;
+  }
+  EXPECT_EQ(vfsolve("run " + scene + " -o " + path("no/such/dir/out.h5")).status, 2);
+}
+
+TEST_F(Cli, CommandLineOverridesTheSolverBlock) {
+  const std::string scene = write("s.yaml", std::string("solver:\n  tolerance: 1.0e-3\n  order: 3\n") + kTwoSquares);
+  ASSERT_EQ(vfsolve("run " + scene + " -o " + path("a.h5") + " -q").status, 0);
+  EXPECT_EQ(vfs::read_result(path("a.h5")).order, 3);
+  ASSERT_EQ(vfsolve("run " + scene + " -o " + path("b.h5") + " -q --order 5 --tol 1e-7").status, 0);
+  const vfs::ViewFactorResult b = vfs::read_result(path("b.h5"));
+  EXPECT_EQ(b.order, 5);
+  EXPECT_DOUBLE_EQ(b.tolerance, 1e-7);
+}
+
+TEST_F(Cli, CheckReportsAndFailsAboveTheLimit) {
+  const std::string scene = std::string(VFSOLVE_SOURCE_DIR) + "/examples/cube_room.yaml";
+  ASSERT_EQ(vfsolve("run " + scene + " -o " + path("room.h5") + " -q").status, 0);
+  const CommandResult ok = vfsolve("check " + path("room.h5"));
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  EXPECT_NE(ok.output.find("max closure error"), std::string::npos);
+  // Closure is enforced to round-off, not to zero: a zero limit fails.
+  const CommandResult strict = vfsolve("check " + path("room.h5") + " --max-error 0");
+  EXPECT_EQ(strict.status, 1) << strict.output;
+  const std::string junk = write("junk.h5", "not hdf5");
+  EXPECT_EQ(vfsolve("check " + junk).status, 2);
+}
+
+TEST_F(Cli, SameDatasetsForAnyThreadCount) {
+  const std::string scene = std::string(VFSOLVE_SOURCE_DIR) + "/examples/seed_sphere_in_cube.yaml";
+  ASSERT_EQ(vfsolve("run " + scene + " -o " + path("t1.h5") + " -q --threads 1").status, 0);
+  ASSERT_EQ(vfsolve("run " + scene + " -o " + path("t2.h5") + " -q --threads 2").status, 0);
+  const vfs::ViewFactorResult a = vfs::read_result(path("t1.h5"));
+  const vfs::ViewFactorResult b = vfs::read_result(path("t2.h5"));
+  EXPECT_TRUE(a.view_factors == b.view_factors);
+  EXPECT_TRUE(a.error_estimates == b.error_estimates);
+  EXPECT_TRUE(a.surface_view_factors == b.surface_view_factors);
+}
+
+}  // namespace
