@@ -46,6 +46,16 @@ int run(const RunArgs& a) {
   const ViewFactorResult r = compute_view_factors(scene, opt, &rep);
   write_result(a.output, r);
 
+  // Third-surface shadowing is not computed yet: say so wherever it could matter.
+  bool blockers = false;
+  for (const Surface& surf : scene.surfaces) blockers = blockers || surf.blocker;
+  const bool may_shadow = rep.obstruction_possible;
+  if (may_shadow && s.obstruction != Obstruction::off)
+    fmt::print(stderr,
+               "warning: {}: obstruction by third surfaces is not computed in this version; every "
+               "pair is integrated unobstructed{}\n",
+               a.scene, blockers ? ", and role: blocker surfaces have no effect" : "");
+
   if (!a.quiet) {
     const int threads = a.threads.value_or(omp_get_max_threads());
     fmt::print("vfsolve run: {} -> {}\n", a.scene, a.output);
@@ -65,6 +75,7 @@ int run(const RunArgs& a) {
                rep.scaled ? fmt::format(", closure enforced ({} iterations, max change {:.3g})",
                                         rep.scaling_iterations, rep.scaling_max_relative_change)
                           : "");
+    fmt::print("  obstruction: {}\n", may_shadow ? "possible, NOT computed (this version)" : "impossible here (convex planar arrangement)");
     fmt::print("  max reciprocity error {:.3g} ({}), max closure error {:.3g} ({})\n",
                r.max_reciprocity_error, rep.worst_reciprocity_pair.empty() ? "-" : rep.worst_reciprocity_pair,
                r.max_closure_error, rep.worst_closure_patch.empty() ? "-" : rep.worst_closure_patch);

@@ -24,6 +24,7 @@ struct ComputeReport {
   std::string worst_closure_patch;  // "surface[k]"
   std::string worst_reciprocity_pair;
   int64_t pairs_culled = 0;
+  bool obstruction_possible = true;  // some third surface could block some pair
   std::vector<std::string> hard_surface_pairs;  // "a — b" for pairs flagged hard
 };
 
