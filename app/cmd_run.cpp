@@ -75,7 +75,7 @@ int run(const RunArgs& a) {
                rep.scaled ? fmt::format(", closure enforced ({} iterations, max change {:.3g})",
                                         rep.scaling_iterations, rep.scaling_max_relative_change)
                           : "");
-    fmt::print("  obstruction: {}\n", may_shadow ? "possible, NOT computed (this version)" : "impossible here (convex planar arrangement)");
+    fmt::print("  obstruction: {}\n", may_shadow ? "possible, NOT computed (this version)" : "impossible here (two surfaces, or a convex planar arrangement)");
     fmt::print("  max reciprocity error {:.3g} ({}), max closure error {:.3g} ({})\n",
                r.max_reciprocity_error, rep.worst_reciprocity_pair.empty() ? "-" : rep.worst_reciprocity_pair,
                r.max_closure_error, rep.worst_closure_patch.empty() ? "-" : rep.worst_closure_patch);

@@ -7,6 +7,7 @@
 #include "solver/kernel.h"
 #include "solver/point_set.h"
 #include "solver/point_to_region.h"
+#include "solver/polygon_view.h"
 
 namespace vfs {
 namespace {
@@ -19,6 +20,11 @@ constexpr int kMaxPartialOrder = 32;
 constexpr int kStartPartialOrder = 8;
 constexpr double kBandFraction = 1.0 / 16;
 constexpr int kMinInnerOrder = 12;
+// The exact polygon inner integral: outer orders, and its cost in
+// smooth-kernel evaluations (four atan2 and a clip).
+constexpr int kStartExactOrder = 8;
+constexpr int kMaxExactOrder = 16;
+constexpr int kExactCost = 40;
 constexpr double kRuleConstant = 10.0;
 
 // Gauss order from the distance/size rule: error ≈ C ρ^(−2n) relative to the
@@ -104,6 +110,43 @@ double pair_at_order(const Region& a, const Region& b, const Plan& plan, int ord
                          : partial_pair(b, a, order, plan.inner_order, evals);
 }
 
+// A region whose exact inner integral exists: planar, bounded by the four
+// corners of its parameter box (rectangles, triangles, planar quads).
+bool is_polygon(const Region& r) { return r.planar && r.hull_size == 4; }
+
+Polygon4 polygon_of(const Region& r) {
+  // hull holds (u0,v0), (u0,v1), (u1,v0), (u1,v1): reorder around the boundary.
+  return {{r.hull[0], r.hull[2], r.hull[3], r.hull[1]}, r.cone.axis.normalized()};
+}
+
+double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, int64_t& evals) {
+  PointSet pts;
+  sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
+  evals += pts.size();
+  double sum = 0.0;
+  for (int k = 0; k < pts.size(); ++k)
+    sum += point_to_polygon(Vec3(pts.x[k], pts.y[k], pts.z[k]), Vec3(pts.nx[k], pts.ny[k], pts.nz[k]),
+                            inner);
+  return sum;
+}
+
+// Splits `r` so that one half is as far from `other` as possible: towards a
+// shared edge or vertex this grades the cells geometrically, one direction
+// at a time.
+void split_away_from(const Region& r, const Region& other, Region& c1, Region& c2) {
+  Region u1, u2, v1, v2;
+  const double m = 0.5 * (r.box.u0 + r.box.u1), w = 0.5 * (r.box.v0 + r.box.v1);
+  u1 = make_region(*r.shape, r.sign, {r.box.u0, m, r.box.v0, r.box.v1});
+  u2 = make_region(*r.shape, r.sign, {m, r.box.u1, r.box.v0, r.box.v1});
+  v1 = make_region(*r.shape, r.sign, {r.box.u0, r.box.u1, r.box.v0, w});
+  v2 = make_region(*r.shape, r.sign, {r.box.u0, r.box.u1, w, r.box.v1});
+  const double du = std::max(distance_lower_bound(u1, other), distance_lower_bound(u2, other));
+  const double dv = std::max(distance_lower_bound(v1, other), distance_lower_bound(v2, other));
+  const bool along_u = du > dv || (du == dv && r.len_u >= r.len_v);
+  c1 = along_u ? u1 : v1;
+  c2 = along_u ? u2 : v2;
+}
+
 struct Recursion {
   const PairLimits& limits;
   PairEstimate total;
@@ -138,10 +181,60 @@ struct Recursion {
     run(c2, other, 0.5 * budget, depth + 1, touching_depth);
   }
 
+  // Outer Gauss over `outer`, exact inner integral over the polygon `inner`;
+  // only the outer side is ever split.
+  void run_exact(const Region& outer, const Region& inner, const Polygon4& poly, double budget,
+                 int depth) {
+    if (side_facing(outer, inner) == Facing::none || side_facing(inner, outer) == Facing::none) return;
+    const double gap = distance_lower_bound(outer, inner);
+    const bool may_split = depth < limits.max_exact_depth && !out_of_evaluations();
+    int n = kStartExactOrder;
+    if (gap > 0) {
+      const double rel = budget / magnitude(outer, inner, gap);
+      n = std::clamp(inner_rule_order(outer, gap, rel), 2, kMaxExactOrder + 1);
+    }
+    if (n <= kMaxExactOrder) {
+      PairEstimate e;
+      const double lo = exact_inner_pair(outer, poly, n, e.evaluations);
+      const double hi = exact_inner_pair(outer, poly, n + 2, e.evaluations);
+      work += kExactCost * e.evaluations;
+      e.value = hi;
+      e.error = std::abs(hi - lo);
+      if (e.error <= budget || !may_split) {
+        e.hard = e.error > budget;
+        total.add(e);
+        return;
+      }
+      total.evaluations += e.evaluations;
+    } else if (!may_split) {
+      PairEstimate e;
+      e.value = exact_inner_pair(outer, poly, kMaxExactOrder, e.evaluations);
+      e.error = std::abs(e.value), e.hard = true;
+      work += kExactCost * e.evaluations;
+      total.add(e);
+      return;
+    }
+    Region c1, c2;
+    split_away_from(outer, inner, c1, c2);
+    run_exact(c1, inner, poly, 0.5 * budget, depth + 1);
+    run_exact(c2, inner, poly, 0.5 * budget, depth + 1);
+  }
+
   void run(const Region& a, const Region& b, double budget, int depth, int touching_depth) {
     Facing facing;
     Plan plan = plan_for(a, b, facing);
     if (facing == Facing::none) return;
+    // Near or partly back-facing planar pairs with a polygon side: its inner
+    // integral is exact, so only the other side needs quadrature. (A curved
+    // outer side would see the polygon clipped differently from every point,
+    // which puts kinks into the outer integrand: the cut-resolving path below
+    // keeps the curved side inner instead.)
+    if (a.planar && b.planar && (is_polygon(a) || is_polygon(b)) &&
+        (!plan.smooth || rule_order(a, b, distance_lower_bound(a, b), budget) > kMaxSmoothOrder)) {
+      const bool inner_is_b = is_polygon(b) && (!is_polygon(a) || b.area >= a.area);
+      const Region& inner = inner_is_b ? b : a;
+      return run_exact(inner_is_b ? a : b, inner, polygon_of(inner), budget, 0);
+    }
     const bool split_a = split_a_side(a, b, plan);
     const double bound = distance_lower_bound(a, b);
     // Where the bounds overlap (touching, or one region around the other)

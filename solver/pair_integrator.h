@@ -24,6 +24,7 @@ struct PairEstimate {
 struct PairLimits {
   int max_depth = 40;          // subdivisions of a separated pair
   int max_touching_depth = 8;  // subdivisions once the pair touches or overlaps
+  int max_exact_depth = 48;    // subdivisions of the outer side against an exact polygon
   int64_t max_evaluations = 400'000'000;  // per top-level pair, in smooth-kernel units
 };
 
