@@ -12,6 +12,7 @@
 #include "solver/gauss_legendre.h"
 #include "solver/pair_integrator.h"
 #include "solver/point_to_region.h"
+#include "solver/polygon_view.h"
 
 namespace vfs {
 namespace {
@@ -150,6 +151,45 @@ TEST(Assembly, SurfaceFactorsAggregatePatches) {
   }
   EXPECT_NEAR(floor_area, 1.0, 1e-14);
   EXPECT_NEAR(r.surface_view_factors(0, 1), s / floor_area, 1e-15);
+}
+
+}  // namespace
+}  // namespace vfs
+
+namespace vfs {
+namespace {
+
+// Element to a parallel rectangle with one corner above it (Howell B-3):
+// F = (1/2π)[A/√(1+A²) atan(B/√(1+A²)) + B/√(1+B²) atan(A/√(1+B²))], A = a/h, B = b/h.
+double corner_rectangle(double a, double b, double h) {
+  const double A = a / h, B = b / h;
+  return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+          B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
+         (2 * std::numbers::pi);
+}
+
+TEST(PointToPolygon, MatchesTheElementToRectangleFormula) {
+  // A square [-1, 2] × [-0.5, 1.5] facing +z, seen from (0, 0, 0.7) facing down:
+  // the sum of four corner rectangles meeting below the point.
+  const Polygon4 sq{{Vec3(-1, -0.5, 0), Vec3(2, -0.5, 0), Vec3(2, 1.5, 0), Vec3(-1, 1.5, 0)}, Vec3(0, 0, 1)};
+  const double h = 0.7;
+  const double exact = corner_rectangle(1, 0.5, h) + corner_rectangle(2, 0.5, h) +
+                       corner_rectangle(2, 1.5, h) + corner_rectangle(1, 1.5, h);
+  const double weight = 0.3;  // the formula is linear in |m|
+  EXPECT_NEAR(point_to_polygon(Vec3(0, 0, h), Vec3(0, 0, -weight), sq), weight * exact, 1e-15);
+  // Behind the polygon, or on its plane: nothing.
+  EXPECT_EQ(point_to_polygon(Vec3(0, 0, -h), Vec3(0, 0, 1), sq), 0.0);
+  EXPECT_EQ(point_to_polygon(Vec3(5, 0, 0), Vec3(-1, 0, 0), sq), 0.0);
+}
+
+TEST(PointToPolygon, ClipsAtTheTangentPlane) {
+  // A point above the line x = 0 with its normal along +x sees, of the
+  // rectangle [−1, 1] × [0, 1], exactly the half x > 0: the square [0, 1]².
+  const Polygon4 wide{{Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)}, Vec3(0, 0, 1)};
+  const Polygon4 half{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)}, Vec3(0, 0, 1)};
+  const Vec3 p(0, 0.3, 0.5), m(1, 0, 0);
+  EXPECT_NEAR(point_to_polygon(p, m, wide), point_to_polygon(p, m, half), 1e-15);
+  EXPECT_GT(point_to_polygon(p, m, half), 0.01);
 }
 
 }  // namespace

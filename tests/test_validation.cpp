@@ -52,5 +52,33 @@ std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Shared, ValidationCase, ::testing::ValuesIn(certified_scenes()), case_name);
 
+// Hard cases made of planar polygons only (shared edges at 90° and at the
+// tetrahedron's acos(1/3), a closed cube with 3 × 3 patches per face): the
+// exact polygon inner integral with the outer graded towards the edges
+// certifies them already.
+class PlanarHardCase : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PlanarHardCase, WithinToleranceAt1e6) {
+  const auto checks = load_checks(default_validation_dir());
+  SolverSettings s;
+  s.tolerance = 1e-6;
+  s.enforce = Enforce::none;
+  int checked = 0;
+  for (const ValidationOutcome& o : run_case(default_validation_dir(), GetParam(), checks, s)) {
+    ++checked;
+    EXPECT_LE(o.error, 1e-6) << o.check.case_name << " " << o.check.kind << " " << o.check.from
+                             << " -> " << o.check.to << ": computed " << o.computed;
+    EXPECT_GE(o.estimate, o.error) << o.check.case_name << ": estimate below actual error";
+  }
+  EXPECT_GT(checked, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, PlanarHardCase,
+                         ::testing::Values("cases/perp_common_1_1_1.yaml",
+                                           "cases/perp_common_l1_w2_h1.yaml",
+                                           "cases/tetra_face_to_face.yaml",
+                                           "cases/derived_cube_3x3.yaml"),
+                         case_name);
+
 }  // namespace
 }  // namespace vfs
