@@ -51,11 +51,7 @@ double Cone::area() const {
 Bounds Cone::bounds(const ParamBox& box) const {
   // Coordinate k is c_k + h a_k + ρ(h) A_k cos(φ − ψ_k): linear in h (ρ is),
   // so extreme at the h ends; over φ extreme at the φ ends or φ = ψ_k + mπ.
-  std::vector<double> phis{box.v0, box.v1};
-  for (int k = 0; k < 3; ++k)
-    if (f_.e1[k] != 0 || f_.e2[k] != 0)
-      detail::for_each_half_turn(std::atan2(f_.e2[k], f_.e1[k]), box.v0, box.v1,
-                                 [&](double p) { phis.push_back(p); });
+  const std::vector<double> phis = detail::arc_extreme_angles(f_, box.v0, box.v1);
   detail::BoxBuilder bb;
   for (double p : phis)
     for (double h : {box.u0, box.u1}) bb.add(eval(h, p).x);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "geometry/frame.h"
 #include "geometry/shape.h"
@@ -65,6 +66,17 @@ void for_each_half_turn(double psi, double lo, double hi, F&& f) {
   int guard = 0;
   for (double m = m0; m <= m1 && guard < 8; m += 1.0, ++guard)
     f(std::clamp(psi + m * kPi, lo, hi));
+}
+
+// The angles in [lo, hi] where some world coordinate of the circle
+// cos φ e1 + sin φ e2 peaks, plus the ends: with them, the extremes of any
+// coordinate over an arc are among finitely many evaluated points.
+inline std::vector<double> arc_extreme_angles(const Frame& f, double lo, double hi) {
+  std::vector<double> phis{lo, hi};
+  for (int k = 0; k < 3; ++k)
+    if (f.e1[k] != 0 || f.e2[k] != 0)
+      for_each_half_turn(std::atan2(f.e2[k], f.e1[k]), lo, hi, [&](double p) { phis.push_back(p); });
+  return phis;
 }
 
 // A frame handed to a shape must be the right-handed orthonormal kind

@@ -35,11 +35,7 @@ Bounds Disk::bounds(const ParamBox& box) const {
   // Coordinate k is c_k + ρ A_k cos(φ − ψ_k): linear in ρ, so extreme at the
   // box's ρ ends, and over φ extreme at the φ ends or where φ = ψ_k + mπ
   // (the arc's extreme points). Those candidates give the exact box.
-  std::vector<double> phis{box.v0, box.v1};
-  for (int k = 0; k < 3; ++k)
-    if (f_.e1[k] != 0 || f_.e2[k] != 0)
-      detail::for_each_half_turn(std::atan2(f_.e2[k], f_.e1[k]), box.v0, box.v1,
-                                 [&](double p) { phis.push_back(p); });
+  const std::vector<double> phis = detail::arc_extreme_angles(f_, box.v0, box.v1);
   detail::BoxBuilder bb;
   for (double p : phis)
     for (double r : {box.u0, box.u1}) bb.add(eval(r, p).x);

@@ -54,11 +54,7 @@ Bounds Sphere::bounds(const ParamBox& box) const {
   // φ ∈ {φ ends} ∪ {ψ_k + mπ} and, for that φ, θ ∈ {θ ends} ∪ {atan2(B_k, a_k) + mπ}.
   // Evaluating every such candidate gives the exact box.
   const double ta = box.u0, tb = box.u1, pa = box.v0, pb = box.v1;
-  std::vector<double> phis{pa, pb};
-  for (int k = 0; k < 3; ++k)
-    if (f_.e1[k] != 0 || f_.e2[k] != 0)
-      detail::for_each_half_turn(std::atan2(f_.e2[k], f_.e1[k]), pa, pb,
-                                 [&](double p) { phis.push_back(p); });
+  const std::vector<double> phis = detail::arc_extreme_angles(f_, pa, pb);
   detail::BoxBuilder bb;
   for (double p : phis) {
     std::vector<double> thetas{ta, tb};

@@ -22,17 +22,18 @@ std::vector<std::string> certified_scenes() {
   return out;
 }
 
-TEST_P(ValidationCase, WithinToleranceAt1e6) {
+// Runs one scene at --tol 1e-6 and checks its values: all of them, or only
+// those not marked hard or needing obstruction (the others must at least be
+// finite).
+void expect_within_1e6(const std::string& scene, bool hard_too) {
   const auto checks = load_checks(default_validation_dir());
   SolverSettings s;
   s.tolerance = 1e-6;
   s.enforce = Enforce::none;
   int checked = 0;
-  for (const ValidationOutcome& o : run_case(default_validation_dir(), GetParam(), checks, s)) {
-    // Hard checks (shared edges, concave self-view) are certified in a later
-    // step; here they must at least be finite and in [0, 1].
+  for (const ValidationOutcome& o : run_case(default_validation_dir(), scene, checks, s)) {
     EXPECT_TRUE(std::isfinite(o.computed)) << o.check.case_name;
-    if (o.check.hard || o.check.needs_obstruction) continue;
+    if (!hard_too && (o.check.hard || o.check.needs_obstruction)) continue;
     ++checked;
     EXPECT_LE(o.error, 1e-6) << o.check.case_name << " " << o.check.kind << " " << o.check.from
                              << " -> " << o.check.to << ": computed " << o.computed << ", exact "
@@ -41,6 +42,10 @@ TEST_P(ValidationCase, WithinToleranceAt1e6) {
   }
   EXPECT_GT(checked, 0);
 }
+
+// Hard checks (shared edges, concave self-view) are certified in a later
+// step, except for the planar ones below.
+TEST_P(ValidationCase, WithinToleranceAt1e6) { expect_within_1e6(GetParam(), false); }
 
 std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
   std::string s = info.param.substr(info.param.rfind('/') + 1);
@@ -58,20 +63,7 @@ INSTANTIATE_TEST_SUITE_P(Shared, ValidationCase, ::testing::ValuesIn(certified_s
 // certifies them already.
 class PlanarHardCase : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(PlanarHardCase, WithinToleranceAt1e6) {
-  const auto checks = load_checks(default_validation_dir());
-  SolverSettings s;
-  s.tolerance = 1e-6;
-  s.enforce = Enforce::none;
-  int checked = 0;
-  for (const ValidationOutcome& o : run_case(default_validation_dir(), GetParam(), checks, s)) {
-    ++checked;
-    EXPECT_LE(o.error, 1e-6) << o.check.case_name << " " << o.check.kind << " " << o.check.from
-                             << " -> " << o.check.to << ": computed " << o.computed;
-    EXPECT_GE(o.estimate, o.error) << o.check.case_name << ": estimate below actual error";
-  }
-  EXPECT_GT(checked, 0);
-}
+TEST_P(PlanarHardCase, WithinToleranceAt1e6) { expect_within_1e6(GetParam(), true); }
 
 INSTANTIATE_TEST_SUITE_P(Shared, PlanarHardCase,
                          ::testing::Values("cases/perp_common_1_1_1.yaml",
