@@ -8,6 +8,7 @@
 #include "io/result_file.h"
 #include "io/scene.h"
 #include "solver/compute.h"
+#include "solver/enclosure.h"
 
 namespace vfs::app {
 
@@ -44,6 +45,31 @@ int run(const RunArgs& a) {
   opt.progress = !a.quiet && isatty(STDERR_FILENO);
   ComputeReport rep;
   const ViewFactorResult r = compute_view_factors(scene, opt, &rep);
+
+  for (const std::string& name : rep.sees_nothing)
+    fmt::print(stderr, "warning: {}: surface '{}' front side sees nothing: is `flip` needed?\n",
+               a.scene, name);
+  // A scene declared closed that is far from closed: refuse rather than hide it.
+  if (s.enclosure == Enclosure::yes && !rep.far_from_closed.empty()) {
+    std::string names;
+    for (size_t k = 0; k < rep.far_from_closed.size() && k < 5; ++k)
+      names += fmt::format("{}'{}' (|1 - sum F| up to {:.3g})", k ? ", " : "",
+                           rep.far_from_closed[k].first, rep.far_from_closed[k].second);
+    if (rep.far_from_closed.size() > 5) names += fmt::format(" and {} more", rep.far_from_closed.size() - 5);
+    const double limit = closure_refusal_threshold(s.tolerance);
+    if (!a.force_closure) {
+      fmt::print(stderr,
+                 "error: {}: declared an enclosure, but raw row sums miss 1 by more than {:.3g} "
+                 "at {}: an open scene, a flipped surface or a gap; nothing written (use "
+                 "--force-closure to scale it anyway, or `enclosure: auto`)\n",
+                 a.scene, limit, names);
+      return 1;
+    }
+    fmt::print(stderr,
+               "warning: {}: --force-closure: raw row sums miss 1 by more than {:.3g} at {}; "
+               "closure enforced anyway\n",
+               a.scene, limit, names);
+  }
   write_result(a.output, r);
 
   // Third-surface shadowing is not computed yet: say so wherever it could matter.
@@ -70,11 +96,23 @@ int run(const RunArgs& a) {
                  r.max_error_estimate, s.tolerance);
     for (const std::string& p : rep.hard_surface_pairs)
       fmt::print("  hard pair, tolerance not certified: {}\n", p);
-    fmt::print("  enclosure: {}; raw max |1 - sum F| {:.3g}{}\n", rep.enclosure ? "closed" : "open",
+    fmt::print("  enclosure: {} ({}); raw max |1 - sum F| {:.3g}{}\n",
+               rep.enclosure ? "closed" : "open",
+               s.enclosure == Enclosure::automatic ? "decided from the raw row sums" : "declared",
                rep.raw_max_closure,
-               rep.scaled ? fmt::format(", closure enforced ({} iterations, max change {:.3g})",
-                                        rep.scaling_iterations, rep.scaling_max_relative_change)
+               rep.scaled ? fmt::format(" -> {:.3g} after closure enforcement ({} iterations, "
+                                        "max relative change of an entry {:.3g})",
+                                        r.max_closure_error, rep.scaling_iterations,
+                                        rep.scaling_max_relative_change)
                           : "");
+    if (!rep.enclosure && !rep.open_surfaces.empty()) {
+      std::string names;
+      for (size_t k = 0; k < rep.open_surfaces.size(); ++k)
+        names += (k ? ", " : "") + rep.open_surfaces[k];
+      fmt::print("  open: rows do not sum to 1 at surfaces {}; the remainder goes to the "
+                 "surroundings (/ambient_view_factors)\n",
+                 names);
+    }
     fmt::print("  obstruction: {}\n", may_shadow ? "possible, NOT computed (this version)" : "impossible here (two surfaces, or a convex planar arrangement)");
     fmt::print("  max reciprocity error {:.3g} ({}), max closure error {:.3g} ({})\n",
                r.max_reciprocity_error, rep.worst_reciprocity_pair.empty() ? "-" : rep.worst_reciprocity_pair,

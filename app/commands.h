@@ -13,6 +13,7 @@ struct RunArgs {
   std::optional<int> threads;
   std::optional<std::string> enforce, obstruction, enclosure;
   bool quiet = false;
+  bool force_closure = false;  // accept a declared enclosure far from closed
 };
 int run(const RunArgs& a);
 

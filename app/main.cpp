@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--enclosure", run_args.enclosure, "auto|true|false")
       ->check(CLI::IsMember({"auto", "true", "false"}));
   run_cmd->add_flag("-q,--quiet", run_args.quiet, "no progress output");
+  run_cmd->add_flag("--force-closure", run_args.force_closure,
+                    "accept a scene declared closed whose raw row sums are far from 1");
 
   CheckArgs check_args;
   auto* check_cmd = cli.add_subcommand("check", "reciprocity / closure report of a result file");

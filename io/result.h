@@ -28,6 +28,10 @@ struct ViewFactorResult {
   RowMatrix view_factors;          // [N, N] F[i, j], after enforcement
   RowMatrix surface_view_factors;  // [S, S]
   RowMatrix error_estimates;       // [N, N] estimated |error| of each F[i, j] (may be empty)
+  // Share going to the surroundings, 1 − Σ_j F_ij: per patch [N] and per
+  // surface [S] (area-weighted). Written always; empty when a file lacks them.
+  std::vector<double> ambient_view_factors;
+  std::vector<double> surface_ambient_view_factors;
 
   // Attributes of /view_factors.
   double tolerance = 0;
@@ -42,6 +46,10 @@ struct ViewFactorResult {
   int64_t pairs_hard = 0;      // flagged hard (touching, shared edge, self-view, near)
   int64_t kernel_evaluations = 0;
   double max_error_estimate = 0;
+  // Closure enforcement: largest raw |1 − Σ_j F_ij| before it, and what it did.
+  double raw_max_closure_error = 0;
+  int64_t closure_iterations = 0;
+  double closure_max_relative_change = 0;
 };
 
 }  // namespace vfs

@@ -182,6 +182,13 @@ void validate_for_write(const std::string& path, const ViewFactorResult& r) {
   matrix("surface_view_factors", r.surface_view_factors, S, S, "S x S");
   if (r.error_estimates.size() != 0)
     matrix("error_estimates", r.error_estimates, N, N, "N x N");
+  if (!r.ambient_view_factors.empty() && r.ambient_view_factors.size() != N)
+    fail("ambient_view_factors has " + std::to_string(r.ambient_view_factors.size()) +
+         " entries, expected N = " + std::to_string(N));
+  if (!r.surface_ambient_view_factors.empty() && r.surface_ambient_view_factors.size() != S)
+    fail("surface_ambient_view_factors has " +
+         std::to_string(r.surface_ambient_view_factors.size()) + " entries, expected S = " +
+         std::to_string(S));
 
   int64_t total = 0;
   for (size_t s = 0; s < S; ++s) {
@@ -342,11 +349,20 @@ class Writer {
       attr_i64(v, "pairs_hard", r.pairs_hard);
       attr_i64(v, "kernel_evaluations", r.kernel_evaluations);
       attr_f64(v, "max_error_estimate", r.max_error_estimate);
+      attr_f64(v, "raw_max_closure_error", r.raw_max_closure_error);
+      attr_i64(v, "closure_iterations", r.closure_iterations);
+      attr_f64(v, "closure_max_relative_change", r.closure_max_relative_change);
 
       f64(f, "surface_view_factors", "/surface_view_factors", r.surface_view_factors.data(),
           {S, S}, S > kDenseChunkThreshold);
       if (r.error_estimates.size() != 0)
         f64(f, "error_estimates", "/error_estimates", r.error_estimates.data(), {N, N}, big);
+      if (!r.ambient_view_factors.empty())
+        f64(f, "ambient_view_factors", "/ambient_view_factors", r.ambient_view_factors.data(),
+            {N});
+      if (!r.surface_ambient_view_factors.empty())
+        f64(f, "surface_ambient_view_factors", "/surface_ambient_view_factors",
+            r.surface_ambient_view_factors.data(), {S});
 
       check(H5Fflush(f, H5F_SCOPE_GLOBAL), "cannot flush '" + tmp_ + "'");
     }  // every object handle closed here, before the file
@@ -710,6 +726,11 @@ void read_view_factor_attributes(const Reader& rd, hid_t obj, const std::string&
   r.pairs_hard = rd.attr_i64(obj, "pairs_hard", owner, d.pairs_hard);
   r.kernel_evaluations = rd.attr_i64(obj, "kernel_evaluations", owner, d.kernel_evaluations);
   r.max_error_estimate = rd.attr_f64(obj, "max_error_estimate", owner, d.max_error_estimate);
+  r.raw_max_closure_error =
+      rd.attr_f64(obj, "raw_max_closure_error", owner, d.raw_max_closure_error);
+  r.closure_iterations = rd.attr_i64(obj, "closure_iterations", owner, d.closure_iterations);
+  r.closure_max_relative_change =
+      rd.attr_f64(obj, "closure_max_relative_change", owner, d.closure_max_relative_change);
 }
 
 void read_csr(const Reader& rd, size_t N, ViewFactorResult& r) {
@@ -827,6 +848,11 @@ ViewFactorResult read_file(const std::string& path) {
   r.surface_view_factors = rd.matrix("/surface_view_factors", s, s, "[S, S]", s_is);
   if (rd.exists("/error_estimates"))
     r.error_estimates = rd.matrix("/error_estimates", n, n, "[N, N]", nn);
+  if (rd.exists("/ambient_view_factors"))
+    r.ambient_view_factors = rd.doubles("/ambient_view_factors", {n}, "[N]", nn);
+  if (rd.exists("/surface_ambient_view_factors"))
+    r.surface_ambient_view_factors =
+        rd.doubles("/surface_ambient_view_factors", {s}, "[S]", s_is);
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "solver/compute.h"
 
+#include <algorithm>
 #include <chrono>
 #include <set>
 
@@ -30,6 +31,47 @@ bool looks_closed(const RowMatrix& F, const RowMatrix& errF, double tolerance) {
   return F.rows() > 0;
 }
 
+// Which surfaces keep the raw rows from summing to 1 (worst first), which
+// miss it by more than the refusal threshold, and which see nothing at all
+// (the classic reversed normal).
+void diagnose_surfaces(const Scene& scene, const PatchLayout& layout, const RowMatrix& F,
+                       const RowMatrix& errF, const std::vector<double>& area, const Residuals& raw,
+                       const SolverSettings& s, ComputeReport& rep) {
+  const int n = int(F.rows());
+  // Per surface: raw row sum and row error estimate (area-weighted), and the
+  // worst raw patch residual.
+  const int S = int(scene.surfaces.size());
+  std::vector<double> sum(S, 0.0), err(S, 0.0), total(S, 0.0), worst(S, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const int k = layout.patches[i].surface;
+    const double row = F.row(i).sum();
+    sum[k] += area[i] * row;
+    err[k] += area[i] * errF.row(i).sum();
+    total[k] += area[i];
+    worst[k] = std::max(worst[k], std::abs(1.0 - row));
+  }
+  std::vector<std::pair<double, int>> open, far;
+  const double refuse = closure_refusal_threshold(s.tolerance);
+  bool some_see = false;
+  for (int k = 0; k < S; ++k) {
+    if (total[k] <= 0) continue;
+    sum[k] /= total[k], err[k] /= total[k];
+    const double miss = std::abs(1.0 - sum[k]);
+    if (miss > 10.0 * (s.tolerance + err[k])) open.push_back({miss, k});
+    if (worst[k] > refuse) far.push_back({worst[k], k});
+    some_see = some_see || sum[k] >= 1e-6;
+  }
+  std::sort(open.rbegin(), open.rend());
+  std::sort(far.rbegin(), far.rend());
+  for (auto [m, k] : open) rep.open_surfaces.push_back(scene.surfaces[k].name);
+  for (auto [m, k] : far) rep.far_from_closed.push_back({scene.surfaces[k].name, m});
+  if (!looks_closed(F, errF, s.tolerance) && rep.open_surfaces.empty() && raw.worst_closure_row >= 0)
+    rep.open_surfaces.push_back(
+        scene.surfaces[layout.patches[raw.worst_closure_row].surface].name);
+  for (int k = 0; k < S; ++k)
+    if (total[k] > 0 && sum[k] < 1e-6 && some_see) rep.sees_nothing.push_back(scene.surfaces[k].name);
+}
+
 }  // namespace
 
 ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& options,
@@ -52,6 +94,7 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
   bool enclosure = s.enclosure == Enclosure::yes ||
                    (s.enclosure == Enclosure::automatic && looks_closed(F, errF, s.tolerance));
   ComputeReport rep;
+  diagnose_surfaces(scene, layout, F, errF, area, raw, s, rep);
   rep.raw_max_closure = raw.max_closure;
   rep.enclosure = enclosure;
   rep.pairs_culled = a.pairs_culled;
@@ -63,6 +106,7 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
     rep.scaling_iterations = c.iterations;
     rep.scaling_max_relative_change = c.max_relative_change;
   }
+  const std::vector<double> ambient = ambient_factors(F);
   const Residuals fin = residuals(F, area);
   if (fin.worst_closure_row >= 0) rep.worst_closure_patch = patch_label(scene, layout, fin.worst_closure_row);
   if (fin.worst_reciprocity_row >= 0)
@@ -106,6 +150,12 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
   for (auto [x, y] : hard_pairs)
     rep.hard_surface_pairs.push_back(scene.surfaces[x].name + " — " + scene.surfaces[y].name);
 
+  r.ambient_view_factors = ambient;
+  r.surface_ambient_view_factors =
+      surface_ambient_factors(ambient, area, r.first_patch, r.patch_count);
+  r.raw_max_closure_error = raw.max_closure;
+  r.closure_iterations = rep.scaling_iterations;
+  r.closure_max_relative_change = rep.scaling_max_relative_change;
   r.view_factors = std::move(F);
   if (s.order == 0) r.error_estimates = std::move(errF);
   r.tolerance = s.tolerance;

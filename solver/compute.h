@@ -26,6 +26,17 @@ struct ComputeReport {
   int64_t pairs_culled = 0;
   bool obstruction_possible = true;  // some third surface could block some pair
   std::vector<std::string> hard_surface_pairs;  // "a — b" for pairs flagged hard
+  // Surfaces whose raw row sum misses 1 by more than the enclosure allowance
+  // (10 × (tolerance + the surface's row error estimate)): what makes the
+  // scene open. Worst first.
+  std::vector<std::string> open_surfaces;
+  // Surfaces with a patch whose raw residual exceeds
+  // closure_refusal_threshold(tolerance), worst first, with that residual:
+  // a scene declared closed with any of these is refused unless forced.
+  std::vector<std::pair<std::string, double>> far_from_closed;
+  // Surfaces whose front side sees nothing (raw row sum < 1e-6) while other
+  // surfaces see something: likely reversed normals.
+  std::vector<std::string> sees_nothing;
 };
 
 ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& options,

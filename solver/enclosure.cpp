@@ -28,6 +28,29 @@ Residuals residuals(const RowMatrix& F, const std::vector<double>& area) {
   return r;
 }
 
+namespace {
+double drop_round_off(double x) { return (x < 0 && x > -1e-12) ? 0.0 : x; }
+}  // namespace
+
+std::vector<double> ambient_factors(const RowMatrix& F) {
+  std::vector<double> a(F.rows());
+  for (int i = 0; i < F.rows(); ++i) a[i] = drop_round_off(1.0 - F.row(i).sum());
+  return a;
+}
+
+std::vector<double> surface_ambient_factors(const std::vector<double>& ambient,
+                                            const std::vector<double>& area,
+                                            const std::vector<int64_t>& first,
+                                            const std::vector<int64_t>& count) {
+  std::vector<double> out(first.size(), 0.0);
+  for (size_t k = 0; k < first.size(); ++k) {
+    double sa = 0, total = 0;
+    for (int64_t i = first[k]; i < first[k] + count[k]; ++i) sa += area[i] * ambient[i], total += area[i];
+    out[k] = total > 0 ? drop_round_off(sa / total) : 0.0;
+  }
+  return out;
+}
+
 ClosureScaling scale_to_closure(RowMatrix& S, const std::vector<double>& area) {
   const int n = int(S.rows());
   Eigen::VectorXd d = Eigen::VectorXd::Ones(n);

@@ -1,6 +1,7 @@
 #pragma once
 // Reciprocity and closure: residuals, the enclosure decision, and symmetric
 // multiplicative scaling of the exchange areas (DESIGN.md §3).
+#include <cstdint>
 #include <vector>
 
 #include "io/result.h"
@@ -18,6 +19,25 @@ struct Residuals {
 RowMatrix view_factors_from_exchange(const RowMatrix& S, const std::vector<double>& area);
 
 Residuals residuals(const RowMatrix& F, const std::vector<double>& area);
+
+// The share of each row going to the surroundings, 1 − Σ_j F_ij. Negative
+// values are kept (a row summing above 1 is an error to see), except those
+// within 1e-12 of zero, which are round-off and become 0.
+std::vector<double> ambient_factors(const RowMatrix& F);
+
+// Area-weighted per surface: Σ_{i in k} A_i a_i / Σ_{i in k} A_i, the patches
+// of surface k being first[k] .. first[k] + count[k] − 1.
+std::vector<double> surface_ambient_factors(const std::vector<double>& ambient,
+                                            const std::vector<double>& area,
+                                            const std::vector<int64_t>& first,
+                                            const std::vector<int64_t>& count);
+
+// A scene declared closed whose raw row residual |1 − Σ_j F_ij| exceeds this
+// somewhere is refused (an open scene, a flipped surface, a gap): the
+// integration cannot be that far off, and scaling would hide the mistake.
+inline double closure_refusal_threshold(double tolerance) {
+  return tolerance * 100 > 1e-2 ? tolerance * 100 : 1e-2;
+}
 
 struct ClosureScaling {
   int iterations = 0;

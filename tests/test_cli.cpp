@@ -156,6 +156,127 @@ TEST_F(Cli, CheckReportsAndFailsAboveTheLimit) {
   EXPECT_EQ(vfsolve("check " + junk).status, 2);
 }
 
+// The unit cube, faces facing inwards, one patch each; wall_x1 flipped
+// (facing outwards), so its front side sees nothing.
+std::string flipped_cube(const char* enclosure) {
+  return std::string("solver:\n  enclosure: ") + enclosure + R"(
+surfaces:
+  - {name: floor, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}
+  - {name: lid, type: rectangle, origin: [0, 0, 1], u: [0, 1, 0], v: [1, 0, 0]}
+  - {name: wall_x0, type: rectangle, origin: [0, 0, 0], u: [0, 1, 0], v: [0, 0, 1]}
+  - {name: wall_x1, type: rectangle, origin: [1, 0, 0], u: [0, 0, 1], v: [0, 1, 0], flip: true}
+  - {name: wall_y0, type: rectangle, origin: [0, 0, 0], u: [0, 0, 1], v: [1, 0, 0]}
+  - {name: wall_y1, type: rectangle, origin: [0, 1, 0], u: [1, 0, 0], v: [0, 0, 1]}
+)";
+}
+
+TEST_F(Cli, DeclaredEnclosureFarFromClosedIsRefusedNamingTheFace) {
+  const std::string scene = write("flipped.yaml", flipped_cube("true"));
+  const CommandResult r = vfsolve("run " + scene + " -o " + path("out.h5"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("declared an enclosure"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'wall_x1' (|1 - sum F| up to 1)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("surface 'wall_x1' front side sees nothing: is `flip` needed?"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(path("out.h5")));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 1);
+
+  // The command line declares it too; --force-closure accepts it, with a warning.
+  const std::string autoscene = write("auto.yaml", flipped_cube("auto"));
+  EXPECT_EQ(vfsolve("run " + autoscene + " -o " + path("out.h5") + " --enclosure true").status, 1);
+  const CommandResult forced =
+      vfsolve("run " + scene + " -o " + path("forced.h5") + " --force-closure");
+  EXPECT_EQ(forced.status, 0) << forced.output;
+  EXPECT_NE(forced.output.find("--force-closure"), std::string::npos) << forced.output;
+  EXPECT_EQ(vfs::read_result(path("forced.h5")).enclosure, 1);
+}
+
+TEST_F(Cli, AutoEnclosureCallsAFlippedCubeOpenAndWarns) {
+  const std::string scene = write("flipped.yaml", flipped_cube("auto"));
+  const CommandResult r = vfsolve("run " + scene + " -o " + path("out.h5"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("enclosure: open"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("open: rows do not sum to 1 at surfaces wall_x1"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("surface 'wall_x1' front side sees nothing"), std::string::npos)
+      << r.output;
+  // Only the flipped face is suspected of a reversed normal.
+  EXPECT_EQ(r.output.find("surface 'floor' front side"), std::string::npos) << r.output;
+  const vfs::ViewFactorResult res = vfs::read_result(path("out.h5"));
+  EXPECT_EQ(res.surface_ambient_view_factors[3], 1.0);
+}
+
+TEST_F(Cli, OpenSceneReportsAmbientAndClosedCubeEnforcement) {
+  const std::string open = write("open.yaml", kTwoSquares);
+  const CommandResult r = vfsolve("run " + open + " -o " + path("open.h5"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const vfs::ViewFactorResult res = vfs::read_result(path("open.h5"));
+  // Each square sends all but the other square's share to the surroundings.
+  for (double a : res.surface_ambient_view_factors) EXPECT_NEAR(a, 1 - 0.19982489569838738, 1e-6);
+  ASSERT_EQ(res.ambient_view_factors.size(), 8u);
+  EXPECT_EQ(vfsolve("check " + path("open.h5")).status, 0);
+
+  const std::string room = std::string(VFSOLVE_SOURCE_DIR) + "/examples/cube_room.yaml";
+  const CommandResult c = vfsolve("run " + room + " -o " + path("room.h5"));
+  ASSERT_EQ(c.status, 0) << c.output;
+  EXPECT_NE(c.output.find("after closure enforcement"), std::string::npos) << c.output;
+  const vfs::ViewFactorResult rr = vfs::read_result(path("room.h5"));
+  EXPECT_GT(rr.closure_iterations, 0);
+  EXPECT_GT(rr.raw_max_closure_error, rr.max_closure_error);
+  EXPECT_LT(rr.raw_max_closure_error, 1e-5);
+  EXPECT_GT(rr.closure_max_relative_change, 0);
+}
+
+// A hand-made open scene of four one-patch surfaces (unit areas) with exactly
+// three faults: a → d and d → a disagree (reciprocity), c → c is negative,
+// and b's row sums to 1.05 (ambient −0.05).
+TEST_F(Cli, CheckNamesEachOffender) {
+  vfs::ViewFactorResult r;
+  r.surface_names = {"a", "b", "c", "d"};
+  r.surface_area = {1, 1, 1, 1};
+  r.first_patch = {0, 1, 2, 3};
+  r.patch_count = {1, 1, 1, 1};
+  r.patch_surface = {0, 1, 2, 3};
+  r.patch_area = {1, 1, 1, 1};
+  r.patch_centroid = vfs::RowMatrix::Zero(4, 3);
+  r.patch_normal = vfs::RowMatrix::Zero(4, 3);
+  r.view_factors = vfs::RowMatrix(4, 4);
+  r.view_factors << 0.0, 0.3, 0.2, 0.1,  //
+      0.3, 0.0, 0.1, 0.65,               //
+      0.2, 0.1, -0.01, 0.2,              //
+      0.15, 0.65, 0.2, 0.0;
+  r.surface_view_factors = r.view_factors;
+  r.tolerance = 1e-6;
+  r.enclosure = 0;
+  vfs::write_result(path("bad.h5"), r);
+  const CommandResult c = vfsolve("check " + path("bad.h5"));
+  EXPECT_EQ(c.status, 1) << c.output;
+  EXPECT_NE(c.output.find("VIOLATION 0 <= F <= 1: 1 offender\n    F[c[0] -> c[0]] = -0.01"),
+            std::string::npos)
+      << c.output;
+  EXPECT_NE(c.output.find("VIOLATION reciprocity (limit 1e-06): 1 offender\n"
+                          "    |A F - A F| / min A at a[0] / d[0] = 0.05"),
+            std::string::npos)
+      << c.output;
+  EXPECT_NE(c.output.find("VIOLATION ambient >= 0 (limit 1e-06): 1 offender\n"
+                          "    1 - sum F[b[0] -> *] = -0.05"),
+            std::string::npos)
+      << c.output;
+
+  // Declared an enclosure, the same rows are closure violations, named too.
+  r.enclosure = 1;
+  vfs::write_result(path("bad_closed.h5"), r);
+  const CommandResult e = vfsolve("check " + path("bad_closed.h5"));
+  EXPECT_EQ(e.status, 1) << e.output;
+  EXPECT_NE(e.output.find("VIOLATION closure of an enclosure"), std::string::npos) << e.output;
+  EXPECT_NE(e.output.find("sum F[b[0] -> *] = 1.05"), std::string::npos) << e.output;
+
+  // Not in the layout: exit 2.
+  const std::string junk = write("junk.h5", "not hdf5");
+  EXPECT_EQ(vfsolve("check " + junk).status, 2);
+}
+
 TEST_F(Cli, SameDatasetsForAnyThreadCount) {
   const std::string scene = std::string(VFSOLVE_SOURCE_DIR) + "/examples/seed_sphere_in_cube.yaml";
   ASSERT_EQ(vfsolve("run " + scene + " -o " + path("t1.h5") + " -q --threads 1").status, 0);

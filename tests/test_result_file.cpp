@@ -121,6 +121,11 @@ ViewFactorResult make_result(const std::vector<int64_t>& counts = {2, 3},
   r.pairs_hard = 4;
   r.kernel_evaluations = 123456789012LL;
   r.max_error_estimate = 9.5e-10;
+  r.raw_max_closure_error = 3.25e-7;
+  r.closure_iterations = 17;
+  r.closure_max_relative_change = 1.5e-7;
+  for (int64_t i = 0; i < N; ++i) r.ambient_view_factors.push_back(u(rng) * 1e-3);
+  for (size_t k = 0; k < S; ++k) r.surface_ambient_view_factors.push_back(u(rng) * 1e-3);
   return r;
 }
 
@@ -159,6 +164,11 @@ void expect_same(const ViewFactorResult& a, const ViewFactorResult& b) {
   EXPECT_EQ(a.pairs_hard, b.pairs_hard);
   EXPECT_EQ(a.kernel_evaluations, b.kernel_evaluations);
   EXPECT_EQ(a.max_error_estimate, b.max_error_estimate);
+  EXPECT_EQ(a.raw_max_closure_error, b.raw_max_closure_error);
+  EXPECT_EQ(a.closure_iterations, b.closure_iterations);
+  EXPECT_EQ(a.closure_max_relative_change, b.closure_max_relative_change);
+  EXPECT_EQ(a.ambient_view_factors, b.ambient_view_factors);
+  EXPECT_EQ(a.surface_ambient_view_factors, b.surface_ambient_view_factors);
 }
 
 // The message of the InputError `f` throws ("" and a failure if none).
@@ -567,6 +577,9 @@ void make_csr(const std::string& p, const RowMatrix& F, int64_t shape_n,
   attr(g, "pairs_hard", r->pairs_hard);
   attr(g, "kernel_evaluations", r->kernel_evaluations);
   attr(g, "max_error_estimate", r->max_error_estimate);
+  attr(g, "raw_max_closure_error", r->raw_max_closure_error);
+  attr(g, "closure_iterations", r->closure_iterations);
+  attr(g, "closure_max_relative_change", r->closure_max_relative_change);
 }
 
 TEST_F(ResultFile, CsrReadsBackDense) {
