@@ -1,6 +1,8 @@
 // `vfsolve run SCENE -o RESULT.h5`: compute, enforce, write, summarise.
 #include <unistd.h>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -49,6 +51,12 @@ int run(const RunArgs& a) {
   for (const std::string& name : rep.sees_nothing)
     fmt::print(stderr, "warning: {}: surface '{}' front side sees nothing: is `flip` needed?\n",
                a.scene, name);
+  for (const ComputeReport::Flip& f : rep.flip_suspects)
+    if (std::find(rep.sees_nothing.begin(), rep.sees_nothing.end(), f.name) == rep.sees_nothing.end())
+      fmt::print(stderr,
+                 "warning: {}: surface '{}' front side sees {:.3g} of the scene, its back side "
+                 "about {:.3g}: is `flip` needed?\n",
+                 a.scene, f.name, f.front, f.back);
   // A scene declared closed that is far from closed: refuse rather than hide it.
   if (s.enclosure == Enclosure::yes && !rep.far_from_closed.empty()) {
     std::string names;

@@ -9,6 +9,7 @@
 
 #include "solver/assemble.h"
 #include "solver/enclosure.h"
+#include "solver/orientation.h"
 #include "solver/patches.h"
 #include "solver/visibility.h"
 
@@ -70,6 +71,8 @@ void diagnose_surfaces(const Scene& scene, const PatchLayout& layout, const RowM
         scene.surfaces[layout.patches[raw.worst_closure_row].surface].name);
   for (int k = 0; k < S; ++k)
     if (total[k] > 0 && sum[k] < 1e-6 && some_see) rep.sees_nothing.push_back(scene.surfaces[k].name);
+  for (const FlipSuspect& f : flip_suspects(scene, layout, sum))
+    rep.flip_suspects.push_back({scene.surfaces[f.surface].name, f.front, f.back});
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ struct ComputeReport {
   // Surfaces whose front side sees nothing (raw row sum < 1e-6) while other
   // surfaces see something: likely reversed normals.
   std::vector<std::string> sees_nothing;
+  // Surfaces whose back side would see much more than their front side
+  // (name, front row sum, back estimate): likely a missing or wrong `flip`.
+  struct Flip { std::string name; double front, back; };
+  std::vector<Flip> flip_suspects;
 };
 
 ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& options,
