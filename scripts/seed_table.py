@@ -20,10 +20,15 @@ for METHOD in --order 1, 2, 3, 4, 5, 8, 16 and --tol 1e-4, 1e-6, 1e-8.
 
 Reported per run: F computed (sphere -> square; for the cube, the face with
 the largest |F(sphere -> face) - 1/6|), absolute and relative error against
-the exact value, the solver's max_error_estimate (--tol runs only), the cube
-row-sum error |sum_j F(sphere -> j) - 1|, the solver time (/view_factors
+the exact value, the solver's max_error_estimate (--tol runs only; the
+maximum over all patch pairs of the scene), the estimate of the reported
+entry itself (sum_i A_i e_ij / A_sphere from /error_estimates), the cube
+row-sum error |sum_j F(sphere -> j) - 1|, the number of hard pairs (attribute
+pairs_hard: tolerance not certified), the solver time (/view_factors
 attribute `seconds`), the wall time of the whole vfsolve process
 (time.perf_counter around subprocess.run) and the kernel evaluations.
+Flagged below the table: a --tol run whose error exceeds the tolerance or an
+estimate, whose max_error_estimate exceeds the tolerance, or with hard pairs.
 A run that fails or exceeds the timeout is reported as a row, not dropped;
 runs longer than 60 s wall are flagged with "(>60 s)".
 """
@@ -89,8 +94,24 @@ def read_result(path):
         attrs = f["view_factors"].attrs
         seconds = float(attrs["seconds"])
         kernel = int(attrs["kernel_evaluations"])
+        hard = int(attrs["pairs_hard"]) if "pairs_hard" in attrs else None
         est = float(attrs["max_error_estimate"]) if "max_error_estimate" in attrs else None
-    return names, counts, svf, seconds, kernel, est
+        # Per-patch-pair estimates (absent with --order), summed to surface
+        # rows: est(S -> T) = sum_{i in S, j in T} A_i e_ij / A_S.
+        surf_est = None
+        if "error_estimates" in f:
+            e = np.asarray(f["error_estimates"][()], dtype=float)
+            area = np.asarray(f["patches/area"][()], dtype=float)
+            first = [int(x) for x in f["surfaces/first_patch"][()]]
+            s = len(names)
+            surf_est = np.zeros((s, s))
+            for a in range(s):
+                ia = slice(first[a], first[a] + counts[a])
+                wa = area[ia] / area[ia].sum()
+                for b in range(s):
+                    ib = slice(first[b], first[b] + counts[b])
+                    surf_est[a, b] = wa @ e[ia, ib].sum(axis=1)
+    return names, counts, svf, seconds, kernel, hard, est, surf_est
 
 
 def run_one(vfsolve, scene, out, method_args, timeout):
@@ -124,8 +145,9 @@ def main():
         raise SystemExit("vfsolve not found or not executable: %s" % vfsolve)
 
     header = ["case", "sphere patches", "method", "F computed", "abs error",
-              "rel error %", "estimated error", "row-sum error", "solver s",
-              "wall s", "kernel evaluations"]
+              "rel error %", "estimated error (max)", "estimate of this F",
+              "row-sum error", "hard pairs", "solver s", "wall s",
+              "kernel evaluations"]
     rows = []
     problems = []
     with tempfile.TemporaryDirectory(prefix="seed_table_") as tmp:
@@ -149,20 +171,22 @@ def main():
                     if err is not None:
                         problems.append("%s, %d patches, %s: FAILED (%s)" % (label, npatch, mlabel, err))
                         rows.append([label, str(npatch), mlabel, "FAILED: " + err.replace("|", "/"),
-                                     "", "", "", "", "", "%.3f%s" % (wall, slow), ""])
+                                     "", "", "", "", "", "", "", "%.3f%s" % (wall, slow), ""])
                         continue
-                    names, counts, svf, seconds, kernel, est = read_result(res)
+                    names, counts, svf, seconds, kernel, hard, est, surf_est = read_result(res)
                     si = names.index("sphere")
                     if counts[si] != npatch:
                         raise SystemExit("%s: sphere has %d patches, expected %d" % (scene, counts[si], npatch))
                     if any(c != 1 for i, c in enumerate(counts) if i != si):
                         raise SystemExit("%s: a non-sphere surface has more than one patch" % scene)
                     if label == "sphere→square":
-                        f_val = svf[si, names.index("square")]
+                        tj = names.index("square")
+                        f_val = svf[si, tj]
                         rowsum = ""
                     else:
                         vals = {n: svf[si, names.index(n)] for n in FACES}
                         worst = max(FACES, key=lambda n: abs(vals[n] - exact))
+                        tj = names.index(worst)
                         f_val = vals[worst]
                         rowsum = fmt_e(abs(svf[si, :].sum() - 1.0))
                     abs_err = abs(f_val - exact)
@@ -173,6 +197,8 @@ def main():
                         est_txt = "n/a"
                     else:
                         est_txt = fmt_e(est)
+                    entry_est = None if surf_est is None else surf_est[si, tj]
+                    entry_txt = "–" if entry_est is None else fmt_e(entry_est)
                     f_txt = "%.10f" % f_val
                     if label != "sphere→square":
                         f_txt += " (%s)" % worst
@@ -183,10 +209,21 @@ def main():
                                         % (label, npatch, mlabel, abs_err))
                     if tol is not None and est is not None and est >= 0 and abs_err > est:
                         flag += " ⚠>est"
-                        problems.append("%s, %d patches, %s: abs error %.3e exceeds the estimate %.3e"
+                        problems.append("%s, %d patches, %s: abs error %.3e exceeds max_error_estimate %.3e"
                                         % (label, npatch, mlabel, abs_err, est))
+                    elif tol is not None and entry_est is not None and abs_err > entry_est:
+                        flag += " ⚠>entry est"
+                        problems.append("%s, %d patches, %s: abs error %.3e exceeds the estimate %.3e of this F"
+                                        % (label, npatch, mlabel, abs_err, entry_est))
+                    if tol is not None and est is not None and est > tol:
+                        problems.append("%s, %d patches, %s: max_error_estimate %.3e above the tolerance"
+                                        % (label, npatch, mlabel, est))
+                    if hard:
+                        problems.append("%s, %d patches, %s: %d hard pair(s), tolerance not certified"
+                                        % (label, npatch, mlabel, hard))
                     rows.append([label, str(npatch), mlabel, f_txt, fmt_e(abs_err) + flag,
-                                 "%.3g" % rel, est_txt, rowsum, "%.4g" % seconds,
+                                 "%.3g" % rel, est_txt, entry_txt, rowsum,
+                                 "" if hard is None else str(hard), "%.4g" % seconds,
                                  "%.3f%s" % (wall, slow), str(kernel)])
                     sys.stderr.write("done: %s %d %s\n" % (label, npatch, mlabel))
 
@@ -199,8 +236,12 @@ def main():
         print("| " + " | ".join(r) + " |")
     print()
     print("Cube rows: F computed is the face with the largest |F − 1/6| (face named); "
-          "row-sum error is |Σ_j F(sphere→j) − 1|. ⚠>tol: error above the requested "
-          "--tol; ⚠>est: error above max_error_estimate.")
+          "row-sum error is |Σ_j F(sphere→j) − 1|. Estimated error (max) is the "
+          "/view_factors attribute max_error_estimate (max over all patch pairs of the "
+          "scene); estimate of this F is Σ_i A_i e_ij / A_sphere from /error_estimates "
+          "for the reported entry. Hard pairs: attribute pairs_hard (tolerance not "
+          "certified). ⚠>tol: error above the requested --tol; ⚠>est: error above "
+          "max_error_estimate; ⚠>entry est: error above the estimate of this F.")
     if problems:
         print()
         print("Flagged:")
