@@ -501,31 +501,31 @@ class Reader {
       fail_ds(p, with_reason("cannot read"));
   }
 
-  // A numeric dataset of shape `expected` (see expect_shape), as doubles.
-  std::vector<double> doubles(const std::string& p, const std::vector<long long>& expected,
-                              const std::string& pattern, const std::string& where,
-                              std::vector<hsize_t>* found_dims = nullptr) const {
+  // A numeric dataset of shape `expected` (see expect_shape), converted to T.
+  template <class T>
+  std::vector<T> numbers(const std::string& p, const std::vector<long long>& expected,
+                         const std::string& pattern, const std::string& where, Kind kind,
+                         hid_t mem_type, std::vector<hsize_t>* found_dims) const {
     Handle ds = open_dataset(p);
-    expect_numeric(ds.get(), p, Kind::floating);
+    expect_numeric(ds.get(), p, kind);
     auto d = dims(ds.get(), p);
     expect_shape(p, d, expected, pattern, where);
     if (found_dims) *found_dims = d;
-    std::vector<double> out(count(d, p));
-    read_into(ds.get(), p, H5T_NATIVE_DOUBLE, out.data(), out.size());
+    std::vector<T> out(count(d, p));
+    read_into(ds.get(), p, mem_type, out.data(), out.size());
     return out;
+  }
+
+  std::vector<double> doubles(const std::string& p, const std::vector<long long>& expected,
+                              const std::string& pattern, const std::string& where,
+                              std::vector<hsize_t>* found_dims = nullptr) const {
+    return numbers<double>(p, expected, pattern, where, Kind::floating, H5T_NATIVE_DOUBLE, found_dims);
   }
 
   std::vector<int64_t> integers(const std::string& p, const std::vector<long long>& expected,
                                 const std::string& pattern, const std::string& where,
                                 std::vector<hsize_t>* found_dims = nullptr) const {
-    Handle ds = open_dataset(p);
-    expect_numeric(ds.get(), p, Kind::integer);
-    auto d = dims(ds.get(), p);
-    expect_shape(p, d, expected, pattern, where);
-    if (found_dims) *found_dims = d;
-    std::vector<int64_t> out(count(d, p));
-    read_into(ds.get(), p, H5T_NATIVE_INT64, out.data(), out.size());
-    return out;
+    return numbers<int64_t>(p, expected, pattern, where, Kind::integer, H5T_NATIVE_INT64, found_dims);
   }
 
   size_t count(const std::vector<hsize_t>& d, const std::string& p) const {
