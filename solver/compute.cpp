@@ -101,7 +101,7 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
   rep.raw_max_closure = raw.max_closure;
   rep.enclosure = enclosure;
   rep.pairs_culled = a.pairs_culled;
-  rep.obstruction_possible = !nothing_can_block(scene, layout);
+  rep.obstruction_possible = !nothing_can_block(scene);
   if (s.enforce == Enforce::closure && enclosure) {
     const ClosureScaling c = scale_to_closure(a.exchange, area);
     F = view_factors_from_exchange(a.exchange, area);

@@ -1,7 +1,7 @@
 #pragma once
 // What third surfaces can do to a pair's line of sight. (Shadow rays are a
 // later step; this decides where none could ever be needed.)
-#include "solver/patches.h"
+#include "io/scene.h"
 
 namespace vfs {
 
@@ -10,6 +10,6 @@ namespace vfs {
 // planar and lies on or in front of every other surface's plane (the faces
 // of a convex enclosure, or any part of them). Then a segment between two
 // front-facing points never crosses a third surface.
-bool nothing_can_block(const Scene& scene, const PatchLayout& layout);
+bool nothing_can_block(const Scene& scene);
 
 }  // namespace vfs
