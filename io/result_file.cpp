@@ -249,22 +249,22 @@ class Writer {
     check(H5Awrite(a.get(), type.get(), &p), what);
   }
 
-  void attr_i64(hid_t obj, const char* name, int64_t value) const {
+  // A scalar attribute stored as `file_type`, written from `mem_type`.
+  void attr_scalar(hid_t obj, const char* name, hid_t file_type, hid_t mem_type,
+                   const void* value) const {
     const std::string what = std::string("cannot write attribute '") + name + "'";
     Handle space = make(H5Screate(H5S_SCALAR), H5Sclose, what);
-    Handle a = make(
-        H5Acreate2(obj, name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-        H5Aclose, what);
-    check(H5Awrite(a.get(), H5T_NATIVE_INT64, &value), what);
+    Handle a = make(H5Acreate2(obj, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                    H5Aclose, what);
+    check(H5Awrite(a.get(), mem_type, value), what);
+  }
+
+  void attr_i64(hid_t obj, const char* name, int64_t value) const {
+    attr_scalar(obj, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value);
   }
 
   void attr_f64(hid_t obj, const char* name, double value) const {
-    const std::string what = std::string("cannot write attribute '") + name + "'";
-    Handle space = make(H5Screate(H5S_SCALAR), H5Sclose, what);
-    Handle a = make(
-        H5Acreate2(obj, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-        H5Aclose, what);
-    check(H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value), what);
+    attr_scalar(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
   }
 
   // Creates and fills a dataset; returns it open (for attributes).
