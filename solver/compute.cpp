@@ -37,7 +37,7 @@ bool looks_closed(const RowMatrix& F, const RowMatrix& errF, double tolerance) {
 // (the classic reversed normal).
 void diagnose_surfaces(const Scene& scene, const PatchLayout& layout, const RowMatrix& F,
                        const RowMatrix& errF, const std::vector<double>& area, const Residuals& raw,
-                       const SolverSettings& s, ComputeReport& rep) {
+                       const SolverSettings& s, bool raw_closed, ComputeReport& rep) {
   const int n = int(F.rows());
   // Per surface: raw row sum and row error estimate (area-weighted), and the
   // worst raw patch residual.
@@ -66,7 +66,7 @@ void diagnose_surfaces(const Scene& scene, const PatchLayout& layout, const RowM
   std::sort(far.rbegin(), far.rend());
   for (auto [m, k] : open) rep.open_surfaces.push_back(scene.surfaces[k].name);
   for (auto [m, k] : far) rep.far_from_closed.push_back({scene.surfaces[k].name, m});
-  if (!looks_closed(F, errF, s.tolerance) && rep.open_surfaces.empty() && raw.worst_closure_row >= 0)
+  if (!raw_closed && rep.open_surfaces.empty() && raw.worst_closure_row >= 0)
     rep.open_surfaces.push_back(
         scene.surfaces[layout.patches[raw.worst_closure_row].surface].name);
   for (int k = 0; k < S; ++k)
@@ -94,10 +94,10 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
   RowMatrix errF = view_factors_from_exchange(a.error, area);
   const Residuals raw = residuals(F, area);
 
-  bool enclosure = s.enclosure == Enclosure::yes ||
-                   (s.enclosure == Enclosure::automatic && looks_closed(F, errF, s.tolerance));
+  const bool raw_closed = looks_closed(F, errF, s.tolerance);
+  bool enclosure = s.enclosure == Enclosure::yes || (s.enclosure == Enclosure::automatic && raw_closed);
   ComputeReport rep;
-  diagnose_surfaces(scene, layout, F, errF, area, raw, s, rep);
+  diagnose_surfaces(scene, layout, F, errF, area, raw, s, raw_closed, rep);
   rep.raw_max_closure = raw.max_closure;
   rep.enclosure = enclosure;
   rep.pairs_culled = a.pairs_culled;
