@@ -1,6 +1,5 @@
 #pragma once
-// Shared by the radiate and export tests: running the vfsolve executable,
-// a scratch folder per test, and result files built by hand from exact view
+// Shared by the radiate and export tests: result files built by hand from exact view
 // factors (so radiate is tested apart from the view-factor solver).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -15,47 +14,9 @@
 
 #include "io/result.h"
 #include "io/result_file.h"
+#include "tests/scratch_dir.h"
 
 namespace vfs::testing {
-
-struct CommandResult {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-inline CommandResult run_command(const std::string& cmd_line, const std::filesystem::path& log) {
-  const int rc = std::system((cmd_line + " > " + log.string() + " 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::filesystem::remove(log);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
-}
-
-class ScratchDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("vfsolve_rad_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return path(name);
-  }
-  CommandResult vfsolve(const std::string& args) {
-    return run_command(std::string(VFSOLVE_EXE) + " " + args, dir_ / "command.log");
-  }
-  bool leftovers() const {
-    for (const auto& e : std::filesystem::directory_iterator(dir_))
-      if (e.path().string().find(".tmp") != std::string::npos) return true;
-    return false;
-  }
-  std::filesystem::path dir_;
-};
 
 // One patch per surface; `F` exact; the scene text carries the radiative data.
 inline ViewFactorResult one_patch_per_surface(const std::vector<std::string>& names,

@@ -10,44 +10,16 @@
 #include <sstream>
 #include <string>
 
+#include "tests/scratch_dir.h"
 #include "io/result_file.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-  int status;
-  std::string output;  // stdout and stderr together
-};
+using vfs::testing::CommandResult;
 
-CommandResult vfsolve(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("vfsolve_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = std::string(VFSOLVE_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("vfsolve_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+class Cli : public vfs::testing::ScratchDir {};
 
 const char* kTwoSquares = R"(
 surfaces:

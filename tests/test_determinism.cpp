@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/scratch_dir.h"
 #include "io/result_file.h"
 
 namespace fs = std::filesystem;
@@ -17,8 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 int vfsolve(const std::string& args) {
-  const int rc = std::system((std::string(VFSOLVE_EXE) + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return vfs::testing::run_vfsolve(args, vfs::testing::temp_log("det")).status;
 }
 
 void expect_bit_identical(const vfs::RowMatrix& a, const vfs::RowMatrix& b, const char* what) {

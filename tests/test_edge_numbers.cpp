@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/scratch_dir.h"
 #include "io/result_file.h"
 #include "io/scene.h"
 
@@ -23,20 +24,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-  int status;
-  std::string output;
-};
+using vfs::testing::CommandResult;
 
 CommandResult vfsolve(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("vfsolve_edge_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = std::string(VFSOLVE_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+  return vfs::testing::run_vfsolve(args, vfs::testing::temp_log("edge"));
 }
 
 std::string edge_scene(const std::string& name) {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/scratch_dir.h"
 #include "io/scene.h"
 
 namespace fs = std::filesystem;
@@ -59,21 +60,11 @@ TEST(FuzzRegressions, SceneStartingWithAFlowEntryIsRefused) {
 // libhdf5 1.10.8 spun in its metadata cache on this corrupted global heap:
 // the reader's watchdog ends `check` with exit 2 and a message.
 TEST(FuzzRegressions, ResultThatMakesLibhdf5SpinIsRefusedByTheWatchdog) {
-  const fs::path log = fs::temp_directory_path() / ("vfsolve_fuzzreg_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = "VFSOLVE_READ_TIMEOUT=3 " + std::string(VFSOLVE_EXE) + " check " +
-                          data("result_global_heap_loop.h5") + " > " + log.string() + " 2>&1";
-  const auto t0 = std::chrono::steady_clock::now();
-  const int rc = std::system(cmd.c_str());
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::ifstream in(log);
-  std::stringstream out;
-  out << in.rdbuf();
-  fs::remove(log);
-  ASSERT_TRUE(WIFEXITED(rc)) << out.str();
-  EXPECT_EQ(WEXITSTATUS(rc), 2) << out.str();
-  EXPECT_NE(out.str().find("result_global_heap_loop.h5: corrupt HDF5 file"), std::string::npos)
-      << out.str();
-  EXPECT_LT(s, 30.0);
+  const vfs::testing::CommandResult r = vfs::testing::run_vfsolve(
+      "check " + data("result_global_heap_loop.h5"), vfs::testing::temp_log("fuzzreg"), "VFSOLVE_READ_TIMEOUT=3");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("result_global_heap_loop.h5: corrupt HDF5 file"), std::string::npos) << r.output;
+  EXPECT_LT(r.seconds, 30.0);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/scratch_dir.h"
 #include "io/result_file.h"
 #include "io/scene.h"
 
@@ -65,17 +66,13 @@ std::string refusal(const std::string& p) {
   return "";
 }
 
-class HostileResults : public ::testing::Test {
+class HostileResults : public vfs::testing::ScratchDir {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("vfsolve_hostile_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    ScratchDir::SetUp();
     good_ = path("good.h5");
     vfs::write_result(good_, small_result());
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& n) const { return (dir_ / n).string(); }
 
   // Replaces dataset `name` of a copy of the good file with `make(file)`.
   template <class Make>
@@ -110,7 +107,6 @@ class HostileResults : public ::testing::Test {
     H5Sclose(space);
   }
 
-  fs::path dir_;
   std::string good_;
 };
 
@@ -143,12 +139,10 @@ TEST_F(HostileResults, CheckExits2NamingTheDataset) {
   std::vector<double> vf(9, 0.125);
   vf[1] = INFINITY;
   const std::string p = edited("inf.h5", "/view_factors", [&](hid_t f) { f64(f, "/view_factors", {3, 3}, vf); });
-  const std::string log = path("check.log");
-  const int rc = std::system((std::string(VFSOLVE_EXE) + " check " + p + " > " + log + " 2>&1").c_str());
-  ASSERT_TRUE(WIFEXITED(rc));
-  EXPECT_EQ(WEXITSTATUS(rc), 2);
-  EXPECT_NE(slurp(log).find("dataset '/view_factors': entry [0, 1] is infinite"), std::string::npos)
-      << slurp(log);
+  const vfs::testing::CommandResult r = vfsolve("check " + p);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("dataset '/view_factors': entry [0, 1] is infinite"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(HostileResults, HeadersClaimingHugeDatasetsAreRefusedBeforeAllocating) {

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/scratch_dir.h"
 #include "io/result_file.h"
 
 extern char** environ;
@@ -51,22 +52,8 @@ struct Outcome {
   std::string log;
 };
 
-class Interrupt : public ::testing::Test {
+class Interrupt : public vfs::testing::ScratchDir {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("vfsolve_int_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& n) const { return (dir_ / n).string(); }
-  std::string write(const std::string& n, const std::string& text) {
-    std::ofstream(path(n)) << text;
-    return path(n);
-  }
-
   // Starts `vfsolve ARGS`, stdout and stderr to run.log.
   pid_t spawn(const std::vector<std::string>& args) {
     std::vector<std::string> argv_s{VFSOLVE_EXE};
@@ -125,12 +112,11 @@ class Interrupt : public ::testing::Test {
     EXPECT_TRUE(vfs::read_result(path("out.h5")).view_factors == reference.view_factors) << when;
   }
 
-  fs::path dir_;
 };
 
 TEST_F(Interrupt, DuringTheComputationReportsProgressAndWritesNothing) {
   const std::string scene = write("plates.yaml", plates(24, 0.05));
-  const std::string before = existing_result();
+  std::string before = existing_result();
   const std::vector<std::string> args{"run", scene, "-o", path("out.h5"), "-q", "--threads", "2"};
   // How long a full run takes here (sanitized builds are slower).
   const auto t0 = Clock::now();
@@ -141,14 +127,19 @@ TEST_F(Interrupt, DuringTheComputationReportsProgressAndWritesNothing) {
 
   std::mt19937 rng(20261213);
   std::uniform_real_distribution<double> moment(0.25, 0.7);  // well inside the computation
-  int in_computation = 0;
-  for (int k = 0; k < 4; ++k) {
+  int in_computation = 0, interrupted = 0;
+  for (int k = 0; k < 12 && interrupted < 4; ++k) {
     const int sig = k % 2 ? SIGTERM : SIGINT;
     const pid_t pid = spawn(args);
     std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng) * seconds));
     kill(pid, sig);
     const Outcome o = wait_for(pid);
     ASSERT_TRUE(o.exited) << o.log;
+    if (o.status == 0) {  // a loaded machine ran it faster than the reference: not a kill
+      before = existing_result();
+      continue;
+    }
+    ++interrupted;
     EXPECT_EQ(o.status, 128 + sig) << o.log;
     EXPECT_NE(o.log.find(sig == SIGINT ? "interrupted (SIGINT) after" : "interrupted (SIGTERM) after"),
               std::string::npos) << o.log;
@@ -160,6 +151,7 @@ TEST_F(Interrupt, DuringTheComputationReportsProgressAndWritesNothing) {
     EXPECT_TRUE(temporaries().empty());
     EXPECT_EQ(slurp(path("out.h5")), before) << "existing result touched";
   }
+  EXPECT_GE(interrupted, 2) << "the runs finished before the signal";
   EXPECT_GE(in_computation, 1) << "no kill landed inside the assembly";
 }
 

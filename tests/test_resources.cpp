@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/scratch_dir.h"
 #include "io/available_memory.h"
 #include "io/scene.h"
 #include "solver/resource_estimate.h"
@@ -21,45 +22,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-  int status;
-  std::string output;
-  double seconds;
-};
-
-CommandResult vfsolve(const std::string& args, const std::string& env = "") {
-  const fs::path log = fs::temp_directory_path() / ("vfsolve_res_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = env + " " + VFSOLVE_EXE + " " + args + " > " + log.string() + " 2>&1";
-  const auto t0 = std::chrono::steady_clock::now();
-  const int rc = std::system(cmd.c_str());
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str(), s};
-}
-
 std::string square(const std::string& patches) {
   return "surfaces:\n  - {name: huge, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], "
          "v: [0, 1, 0], patches: " + patches + "}\n"
          "  - {name: lid, type: rectangle, origin: [0, 0, 1], u: [0, 1, 0], v: [1, 0, 0]}\n";
 }
 
-class Resources : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("vfsolve_res_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
-};
+using vfs::testing::CommandResult;
+
+class Resources : public vfs::testing::ScratchDir {};
 
 TEST_F(Resources, BillionPatchesAreRefusedInMillisecondsWithTheEstimate) {
   const std::string scene = write("huge.yaml", square("[31623, 31623]"));  // 1.0e9 patches

@@ -1,4 +1,5 @@
 // HDF5 result files (io/result_file.h, SPEC §3).
+#include "tests/scratch_dir.h"
 #include "io/result_file.h"
 
 #include <sys/wait.h>
@@ -232,20 +233,7 @@ class File {
   H f_;
 };
 
-class ResultFile : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("vfsolve_h5_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
-};
+class ResultFile : public vfs::testing::ScratchDir {};
 
 // ---------------------------------------------------------------------------
 
