@@ -109,8 +109,33 @@ double line_integral(const Hidden& H, double u, const Line& l, const GaussRule& 
   return total;
 }
 
+// Two lines of one transition structure (cut count and state at v0).
+inline bool same(const Line& x, const Line& y) { return x.cuts.size() == y.cuts.size() && x.first == y.first; }
+
 inline double smoothstep(double t) { return t * t * (3.0 - 2.0 * t); }
 inline double smoothstep_slope(double t) { return 6.0 * t * (1.0 - t); }
+
+// Bisects in u between a line `lo` of structure `llo` and a line `hi` of
+// another structure for the place where the structure changes; on return
+// [lo, hi] brackets it to round-off with the structures of both ends, whose
+// hints join `hints`. Returns the midpoint.
+double bisect_change(const Hidden& H, double& lo, Line& llo, double& hi, Line& lhi,
+                     std::vector<double>& hints) {
+  const ParamBox& b = H.q.box;
+  std::vector<double> h;
+  for (int it = 0; it < kBisections && hi - lo > 1e-14 * b.du(); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    h.clear();
+    add_hints(llo, b, h);
+    add_hints(lhi, b, h);
+    const Line lm = scan(H, mid, h);
+    if (same(lm, llo)) lo = mid, llo = lm;
+    else hi = mid, lhi = lm;
+  }
+  add_hints(llo, b, hints);
+  add_hints(lhi, b, hints);
+  return 0.5 * (lo + hi);
+}
 
 }  // namespace
 
@@ -135,7 +160,6 @@ double blocked_view_of_region(const Vec3& p, const Vec3& m, const Region& q, con
   bool any = false;
   for (const Line& l : lines) any = any || l.first || !l.cuts.empty();
   if (!any) return 0.0;
-  auto same = [](const Line& x, const Line& y) { return x.cuts.size() == y.cuts.size() && x.first == y.first; };
   for (int k = 0; k < kScanLines; ++k) {
     // Bisect for the first change after `lo`; while the state reached is
     // not yet that of the next scanned line, look for the next change.
@@ -144,18 +168,7 @@ double blocked_view_of_region(const Vec3& p, const Vec3& m, const Region& q, con
     for (int changes = 0; !same(llo, lines[k + 1]) && changes < 8; ++changes) {
       double hi = scan_u[k + 1];
       Line lhi = lines[k + 1];
-      for (int it = 0; it < kBisections && hi - lo > 1e-14 * b.du(); ++it) {
-        const double mid = 0.5 * (lo + hi);
-        std::vector<double> h;
-        add_hints(llo, b, h);
-        add_hints(lhi, b, h);
-        const Line lm = scan(H, mid, h);
-        if (same(lm, llo)) lo = mid, llo = lm;
-        else hi = mid, lhi = lm;
-      }
-      us.push_back(0.5 * (lo + hi));
-      add_hints(llo, b, hints);
-      add_hints(lhi, b, hints);
+      us.push_back(bisect_change(H, lo, llo, hi, lhi, hints));
       lo = hi, llo = lhi;
     }
   }
@@ -177,18 +190,7 @@ double blocked_view_of_region(const Vec3& p, const Vec3& m, const Region& q, con
     if (odd >= 0) {
       double lo = u_at(odd), hi = u_at(odd + 1);
       Line llo = gl[odd], lhi = gl[odd + 1];
-      for (int it = 0; it < kBisections && hi - lo > 1e-14 * b.du(); ++it) {
-        const double mid = 0.5 * (lo + hi);
-        std::vector<double> h;
-        add_hints(llo, b, h);
-        add_hints(lhi, b, h);
-        const Line lm = scan(H, mid, h);
-        if (same(lm, llo)) lo = mid, llo = lm;
-        else hi = mid, lhi = lm;
-      }
-      add_hints(llo, b, hints);
-      add_hints(lhi, b, hints);
-      us.insert(us.begin() + i + 1, 0.5 * (lo + hi));
+      us.insert(us.begin() + i + 1, bisect_change(H, lo, llo, hi, lhi, hints));
       --i;  // redo [ua, new breakpoint]
       continue;
     }
