@@ -1,6 +1,7 @@
 #include "solver/occluders.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "solver/patches.h"
@@ -51,6 +52,96 @@ bool blocks_every_segment(const Occluder& o, const Region& a, const Region& b, d
   return true;
 }
 
+struct P2 {
+  double x, y;
+};
+
+double cross2(const P2& o, const P2& a, const P2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Convex hull (counter-clockwise, Andrew's monotone chain) of pts[0, n),
+// written to hull; returns its size (1 or 2 for degenerate sets).
+int convex_hull(P2* pts, int n, P2* hull) {
+  std::sort(pts, pts + n, [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (n <= 1) {
+    if (n == 1) hull[0] = pts[0];
+    return n;
+  }
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    while (k >= 2 && cross2(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (int i = n - 2, t = k + 1; i >= 0; --i) {
+    while (k >= t && cross2(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  return k - 1;
+}
+
+// All of `pts` strictly right of the directed line s → e by more than
+// `margin` (times the edge length).
+bool all_right_of(const P2& s, const P2& e, const P2* pts, int n, double margin) {
+  const double len = std::hypot(e.x - s.x, e.y - s.y);
+  if (len == 0) return false;
+  for (int k = 0; k < n; ++k)
+    if (cross2(s, e, pts[k]) > -margin * len) return false;
+  return true;
+}
+
+// No segment between a point of `a` and a point of `b` meets the occluder's
+// convex outline. Certain: the convex hull of both regions' hull points
+// holds every such segment, and its section by the outline's plane is the
+// hull of the points on the plane and of the crossings of every hull-point
+// pair on opposite sides; that convex set and the outline are tested for a
+// separating line (the edges of either, Minkowski/SAT), with a margin.
+bool shaft_misses_outline(const Occluder& o, const Region& a, const Region& b, double eps) {
+  std::array<Vec3, 16> h;
+  std::array<double, 16> s;
+  int nh = 0;
+  for (const Region* r : {&a, &b})
+    for (int k = 0; k < r->hull_size; ++k) h[nh++] = r->hull[k];
+  const Vec3& o0 = o.outline[0];
+  for (int k = 0; k < nh; ++k) s[k] = o.normal.dot(h[k] - o0);
+  std::array<P2, 16 + 64> pts, hull;
+  int np = 0;
+  auto add = [&](const Vec3& x) { pts[np++] = P2{o.e1.dot(x - o0), o.e2.dot(x - o0)}; };
+  for (int k = 0; k < nh; ++k) {
+    if (std::abs(s[k]) <= eps) add(h[k]);
+    for (int l = k + 1; l < nh; ++l)
+      if ((s[k] > eps && s[l] < -eps) || (s[k] < -eps && s[l] > eps))
+        add(h[k] + (h[l] - h[k]) * (s[k] / (s[k] - s[l])));
+  }
+  if (np == 0) return true;  // no hull point on or across the plane
+  const int nc = convex_hull(pts.data(), np, hull.data());
+  std::array<P2, 8> poly;
+  const int nv = int(o.outline.size());
+  if (nv > int(poly.size())) return false;
+  for (int k = 0; k < nv; ++k) poly[k] = P2{o.e1.dot(o.outline[k] - o0), o.e2.dot(o.outline[k] - o0)};
+  // The section right of an outline edge (outside the counter-clockwise outline).
+  for (int k = 0; k < nv; ++k)
+    if (all_right_of(poly[k], poly[(k + 1) % nv], hull.data(), nc, eps)) return true;
+  // The outline right of an edge of the section (both directions for a segment).
+  for (int k = 0; k < nc && nc >= 2; ++k) {
+    const P2& p = hull[k];
+    const P2& q = hull[(k + 1) % nc];
+    if (all_right_of(p, q, poly.data(), nv, eps)) return true;
+    if (nc == 2 && all_right_of(q, p, poly.data(), nv, eps)) return true;
+  }
+  return false;
+}
+
+bool same_outline(const std::vector<Vec3>& x, const std::vector<Vec3>& y) {
+  if (x.size() != y.size() || x.empty()) return false;
+  for (const Vec3& p : x) {
+    bool found = false;
+    for (const Vec3& q : y) found = found || (p - q).norm() <= 1e-14 * (1 + p.norm());
+    if (!found) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Occluders::Occluders(const Scene& scene) {
@@ -82,6 +173,8 @@ Occluders::Occluders(const Scene& scene) {
           for (size_t k = 0; k < o.outline.size(); ++k)
             newell += o.outline[k].cross(o.outline[(k + 1) % o.outline.size()]);
           if (newell.dot(o.normal) < 0) o.normal = -o.normal;
+          o.e1 = o.normal.unitOrthogonal();
+          o.e2 = o.normal.cross(o.e1);
           // Only convex outlines (a planar bilinear quad may be a dart).
           for (size_t k = 0; k < o.outline.size(); ++k) {
             const Vec3& a = o.outline[k];
@@ -94,6 +187,8 @@ Occluders::Occluders(const Scene& scene) {
           }
         }
       }
+      for (size_t k = 0; k < items_.size() && o.duplicate_of < 0; ++k)
+        if (items_[k].duplicate_of < 0 && same_outline(items_[k].outline, o.outline)) o.duplicate_of = int(k);
       items_.push_back(std::move(o));
     }
   }
@@ -107,6 +202,7 @@ ShaftResult Occluders::classify(const Region& a, int sa, const Region& b, int sb
   const double reach = std::max(a.radius, b.radius);
   for (size_t k = 0; k < items_.size(); ++k) {
     const Occluder& o = items_[k];
+    if (o.duplicate_of >= 0) continue;  // its twin decides
     if (o.surface == sa || o.surface == sb) {
       if (!can_shadow_own_pairs_[o.surface]) continue;
       if (sa == sb && chords_never_cross_[o.surface]) continue;
@@ -132,6 +228,7 @@ ShaftResult Occluders::classify(const Region& a, int sa, const Region& b, int sb
         out.candidates.clear();
         return out;
       }
+      if (!o.outline.empty() && shaft_misses_outline(o, a, b, eps)) continue;
     }
     out.candidates.push_back(int(k));
   }

@@ -25,6 +25,11 @@ struct Occluder {
   // Convex outline in order (rectangles, triangles, planar quads): lets a
   // blocker be projected exactly (obstructed_polygon.h).
   std::vector<Vec3> outline;
+  Vec3 e1, e2;             // frame of the plane, e1 × e2 = normal (outline counter-clockwise)
+  // An earlier occluder with the same outline (the other side of a two-sided
+  // plate): it blocks exactly the same segments, so this one is never a
+  // candidate.
+  int duplicate_of = -1;
 };
 
 enum class Shadowing {
