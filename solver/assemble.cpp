@@ -79,8 +79,10 @@ AssemblyCounts assemble(const Scene& scene, const PatchLayout& layout,
           if (partial) budget *= 0.5;
           if (i == j) {
             e = integrate_self(P[i].region, budget);
-          } else if (!partial && far.try_pair(i, j, budget, sf == SurfaceFacing::all, e)) {
-            // certified far pair at the rule's lowest order
+          } else if (far.try_pair(i, j, budget, sf == SurfaceFacing::all, e)) {
+            // certified far pair at the rule's lowest order (for a partly
+            // obstructed pair: its unobstructed part, which the rule bounds
+            // just the same)
           } else {
             if (classify_facing(P[i].region, P[j].region) == Facing::none) {
               ++culled;

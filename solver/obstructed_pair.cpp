@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/blocked_polygon_view.h"
+#include "solver/gauss_legendre.h"
 #include "solver/point_set.h"
 
 namespace vfs {
@@ -40,6 +41,49 @@ struct Inner {
   }
 };
 
+// A planar triangle of the outer side with its front unit normal.
+struct Tri {
+  Vec3 a, b, c, n;
+};
+
+void split_cell(const Region& r, Region& first, Region& second) { split_region(r, first, second); }
+std::tuple<double, double, double> key(const Region& r) { return {r.box.u0, r.box.v0, 0.0}; }
+
+// Halves across the longest edge.
+void split_cell(const Tri& t, Tri& first, Tri& second) {
+  const double ab = (t.b - t.a).squaredNorm(), bc = (t.c - t.b).squaredNorm(), ca = (t.a - t.c).squaredNorm();
+  if (ab >= bc && ab >= ca) {
+    const Vec3 m = 0.5 * (t.a + t.b);
+    first = {t.a, m, t.c, t.n}, second = {m, t.b, t.c, t.n};
+  } else if (bc >= ca) {
+    const Vec3 m = 0.5 * (t.b + t.c);
+    first = {t.b, m, t.a, t.n}, second = {m, t.c, t.a, t.n};
+  } else {
+    const Vec3 m = 0.5 * (t.c + t.a);
+    first = {t.c, m, t.b, t.n}, second = {m, t.a, t.b, t.n};
+  }
+}
+std::tuple<double, double, double> key(const Tri& t) {
+  const Vec3 c = t.a + t.b + t.c;
+  return {c.x(), c.y(), c.z()};
+}
+
+// Collapsed (Duffy) tensor Gauss over the triangle: x = a + s (b − a) +
+// s t (c − b), Jacobian s |(b − a) × (c − b)|; exact for the smooth
+// integrand's polynomial part like the square rule.
+double outer_sum(const Tri& t, const Inner& in, int order) {
+  const GaussRule& g = gauss_legendre(order);
+  const Vec3 e1 = t.b - t.a, e2 = t.c - t.b;
+  const double J = e1.cross(e2).norm();
+  double sum = 0.0;
+  for (int i = 0; i < order; ++i)
+    for (int j = 0; j < order; ++j) {
+      const double s = g.x[i], w = g.w[i] * g.w[j] * s * J;
+      sum += in.at(t.a + s * e1 + s * g.x[j] * e2, t.n * w);
+    }
+  return sum;
+}
+
 double outer_sum(const Region& o, const Inner& in, int order) {
   PointSet pts;
   sample_box(*o.shape, o.sign, o.box, order, order, pts);
@@ -53,46 +97,53 @@ double outer_sum(const Region& o, const Inner& in, int order) {
 // their sum meets the budget. (Halving the budget with the cell instead
 // would refine a cell crossed by a kink line far beyond need: its error
 // falls like h³ while an equal share of the budget falls like h².)
+// Cell: a Region (parameter box) or a Tri (planar triangle).
+template <class Cell>
 struct Leaf {
-  Region region;
+  Cell cell;
   double value, error;
   int depth;
 };
 
-Leaf evaluate(const Region& o, const Inner& in, int depth) {
+template <class Cell>
+Leaf<Cell> evaluate(const Cell& o, const Inner& in, int depth) {
   const double lo = outer_sum(o, in, kStartOrder);
   const double hi = outer_sum(o, in, kStartOrder + 2);
   return {o, hi, kSafety * std::abs(hi - lo), depth};
 }
 
-void adapt(const Region& o, const Inner& in, double budget, PairEstimate& total) {
-  auto less = [](const Leaf& x, const Leaf& y) { return x.error < y.error; };
-  std::vector<Leaf> heap{evaluate(o, in, 0)};
-  double error = heap[0].error;
+template <class Cell>
+void adapt(const std::vector<Cell>& start, const Inner& in, double budget, PairEstimate& total) {
+  auto less = [](const Leaf<Cell>& x, const Leaf<Cell>& y) { return x.error < y.error; };
+  std::vector<Leaf<Cell>> heap;
+  double error = 0.0;
+  for (const Cell& o : start) {
+    heap.push_back(evaluate(o, in, 0));
+    error += heap.back().error;
+  }
+  std::make_heap(heap.begin(), heap.end(), less);
   bool capped = false;
-  while (error > budget) {
+  while (error > budget && !heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), less);
-    const Leaf worst = heap.back();
+    const Leaf<Cell> worst = heap.back();
     if (worst.depth >= kMaxDepth || in.count.evaluations + in.count.rays > kMaxWork) {
       std::push_heap(heap.begin(), heap.end(), less);
       capped = true;
       break;
     }
     heap.pop_back();
-    Region c1, c2;
-    split_region(worst.region, c1, c2);
+    Cell c1, c2;
+    split_cell(worst.cell, c1, c2);
     error -= worst.error;
-    for (const Region* c : {&c1, &c2}) {
+    for (const Cell* c : {&c1, &c2}) {
       heap.push_back(evaluate(*c, in, worst.depth + 1));
       error += heap.back().error;
       std::push_heap(heap.begin(), heap.end(), less);
     }
   }
-  // Sum in a fixed order (by parameter box), independent of heap history.
-  std::sort(heap.begin(), heap.end(), [](const Leaf& x, const Leaf& y) {
-    return std::tie(x.region.box.u0, x.region.box.v0) < std::tie(y.region.box.u0, y.region.box.v0);
-  });
-  for (const Leaf& l : heap) total.value += l.value, total.error += l.error;
+  // Sum in a fixed order (by position), independent of heap history.
+  std::sort(heap.begin(), heap.end(), [](const Leaf<Cell>& x, const Leaf<Cell>& y) { return key(x.cell) < key(y.cell); });
+  for (const auto& l : heap) total.value += l.value, total.error += l.error;
   total.hard = capped && total.error > budget;
 }
 
@@ -107,6 +158,83 @@ bool polygon_outline(const Region& r, ConvexOutline& out) {
   if ((out.v.front() - out.v.back()).norm() <= 1e-14 * (1 + out.v.front().norm())) out.v.pop_back();
   out.normal = r.cone.axis.normalized();
   return out.v.size() >= 3;
+}
+
+// Keeps the part of the convex polygon `poly` where w·x ≥ c.
+std::vector<Vec3> clip_plane(const std::vector<Vec3>& poly, const Vec3& w, double c) {
+  std::vector<Vec3> out;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const Vec3& a = poly[k];
+    const Vec3& b = poly[(k + 1) % poly.size()];
+    const double da = w.dot(a) - c, db = w.dot(b) - c;
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+double polygon_area(const std::vector<Vec3>& poly) {
+  Vec3 s = Vec3::Zero();
+  for (size_t k = 0; k < poly.size(); ++k) s += poly[k].cross(poly[(k + 1) % poly.size()]);
+  return 0.5 * s.norm();
+}
+
+// The outer side cut where its integrand has kinks, as triangles. With p on
+// a planar outer side, the hidden polygon changes shape where the shadow of
+// a blocker vertex crosses the line of a target (or other blocker's) edge,
+// or the shadow of a blocker edge a target vertex: p on the plane through
+// that vertex and edge. Where a blocker edge is parallel to a target edge
+// (the plate in a box) the hidden area's slope jumps there; elsewhere a
+// higher derivative does. Cut along every such plane that crosses the side,
+// the integrand is smooth on each cell and the nested Gauss estimate can be
+// trusted; uncut, halving towards each kink line converges only
+// algebraically (n = 4 of the plate benchmark: 26.6 s uncut).
+std::vector<Tri> cut_at_kinks(const ConvexOutline& outer, const ConvexOutline& target,
+                              const std::vector<const std::vector<Vec3>*>& blockers) {
+  constexpr size_t kMaxCells = 64;
+  // What the outer side's points see: the target in front of the outer
+  // plane, the blockers in front of the target's.
+  const Vec3& on = outer.normal;
+  std::vector<std::vector<Vec3>> polys{clip_plane(target.v, on, on.dot(outer.v[0]))};
+  for (const std::vector<Vec3>* b : blockers)
+    polys.push_back(clip_plane(*b, target.normal, target.normal.dot(target.v[0])));
+  std::vector<std::pair<Vec3, double>> planes;
+  const double size = std::sqrt(polygon_area(outer.v));
+  for (size_t i = 0; i < polys.size(); ++i)
+    for (size_t j = 0; j < polys.size(); ++j) {
+      if (i == j || (i > 0 && j > 0 && blockers.size() < 2)) continue;
+      const auto& pv = polys[i];  // vertices
+      const auto& pe = polys[j];  // edges
+      for (const Vec3& x : pv)
+        for (size_t k = 0; k < pe.size(); ++k) {
+          const Vec3 w = (pe[k] - x).cross(pe[(k + 1) % pe.size()] - pe[k]);
+          const double wn = w.norm();
+          if (wn > 0) planes.push_back({w / wn, w.dot(x) / wn});
+        }
+    }
+  std::vector<std::vector<Vec3>> cells{outer.v};
+  const double tiny = 1e-9 * size * size;
+  for (const auto& [w, c] : planes) {
+    std::vector<std::vector<Vec3>> next;
+    for (const auto& cell : cells) {
+      double lo = 1e300, hi = -1e300;
+      for (const Vec3& x : cell) lo = std::min(lo, w.dot(x) - c), hi = std::max(hi, w.dot(x) - c);
+      if (lo < -1e-12 * size && hi > 1e-12 * size && cells.size() + next.size() < kMaxCells) {
+        std::vector<Vec3> a = clip_plane(cell, w, c), b = clip_plane(cell, -w, -c);
+        // A sliver cut off is not worth its own quadrature.
+        if (a.size() >= 3 && b.size() >= 3 && polygon_area(a) > tiny && polygon_area(b) > tiny) {
+          next.push_back(std::move(a)), next.push_back(std::move(b));
+          continue;
+        }
+      }
+      next.push_back(cell);
+    }
+    cells.swap(next);
+  }
+  std::vector<Tri> tris;
+  for (const auto& cell : cells)
+    for (size_t k = 1; k + 1 < cell.size(); ++k) tris.push_back({cell[0], cell[k], cell[k + 1], outer.normal});
+  return tris;
 }
 
 }  // namespace
@@ -126,7 +254,11 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   Inner in{inner, occ, candidates, b_exact || a_exact, outline, {}, count};
   for (int k : candidates) in.blockers.push_back(&occ.items()[k].outline);
   PairEstimate total;
-  adapt(outer, in, budget, total);
+  ConvexOutline outer_outline;
+  if (in.exact && polygon_outline(outer, outer_outline))
+    adapt(cut_at_kinks(outer_outline, outline, in.blockers), in, budget, total);
+  else
+    adapt(std::vector<Region>{outer}, in, budget, total);
   return total;
 }
 
