@@ -13,7 +13,7 @@
 namespace vfs {
 namespace {
 
-constexpr int kStartOrder = 4;        // outer Gauss order, and n + 2 for the estimate
+constexpr int kStartOrder = 3;        // outer Gauss order, and n + 2 for the estimate
 constexpr int kMaxDepth = 24;         // outer halvings
 // Work cap per pair (inner evaluations and shadow rays): beyond it leaves
 // are accepted as they are and flagged hard, never silently.
@@ -41,45 +41,53 @@ struct Inner {
   }
 };
 
-// A planar triangle of the outer side with its front unit normal.
-struct Tri {
-  Vec3 a, b, c, n;
+// A planar convex quadrilateral cell of the outer side (a, b, c, d in
+// order) with its front unit normal; a triangle has d == a.
+struct Quad {
+  Vec3 a, b, c, d, n;
+  bool triangle() const { return d == a; }
 };
 
 void split_cell(const Region& r, Region& first, Region& second) { split_region(r, first, second); }
 std::tuple<double, double, double> key(const Region& r) { return {r.box.u0, r.box.v0, 0.0}; }
 
-// Halves across the longest edge.
-void split_cell(const Tri& t, Tri& first, Tri& second) {
-  const double ab = (t.b - t.a).squaredNorm(), bc = (t.c - t.b).squaredNorm(), ca = (t.a - t.c).squaredNorm();
-  if (ab >= bc && ab >= ca) {
-    const Vec3 m = 0.5 * (t.a + t.b);
-    first = {t.a, m, t.c, t.n}, second = {m, t.b, t.c, t.n};
-  } else if (bc >= ca) {
-    const Vec3 m = 0.5 * (t.b + t.c);
-    first = {t.b, m, t.a, t.n}, second = {m, t.c, t.a, t.n};
+// A quadrilateral is halved between the midpoints of its longer pair of
+// opposite edges, a triangle across its longest edge.
+void split_cell(const Quad& q, Quad& first, Quad& second) {
+  if (q.triangle()) {
+    Vec3 a = q.a, b = q.b, c = q.c;
+    const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
+    if (bc >= ab && bc >= ca) std::tie(a, b, c) = std::make_tuple(b, c, a);
+    else if (ca >= ab && ca >= bc) std::tie(a, b, c) = std::make_tuple(c, a, b);
+    const Vec3 m = 0.5 * (a + b);  // ab is now the longest
+    first = {a, m, c, a, q.n}, second = {m, b, c, m, q.n};
+    return;
+  }
+  if ((q.b - q.a).squaredNorm() + (q.d - q.c).squaredNorm() >= (q.c - q.b).squaredNorm() + (q.a - q.d).squaredNorm()) {
+    const Vec3 m1 = 0.5 * (q.a + q.b), m2 = 0.5 * (q.c + q.d);
+    first = {q.a, m1, m2, q.d, q.n}, second = {m1, q.b, q.c, m2, q.n};
   } else {
-    const Vec3 m = 0.5 * (t.c + t.a);
-    first = {t.c, m, t.b, t.n}, second = {m, t.a, t.b, t.n};
+    const Vec3 m1 = 0.5 * (q.b + q.c), m2 = 0.5 * (q.d + q.a);
+    first = {q.a, q.b, m1, m2, q.n}, second = {m2, m1, q.c, q.d, q.n};
   }
 }
-std::tuple<double, double, double> key(const Tri& t) {
-  const Vec3 c = t.a + t.b + t.c;
+std::tuple<double, double, double> key(const Quad& q) {
+  const Vec3 c = q.a + q.b + q.c + q.d;
   return {c.x(), c.y(), c.z()};
 }
 
-// Collapsed (Duffy) tensor Gauss over the triangle: x = a + s (b − a) +
-// s t (c − b), Jacobian s |(b − a) × (c − b)|; exact for the smooth
-// integrand's polynomial part like the square rule.
-double outer_sum(const Tri& t, const Inner& in, int order) {
+// Tensor Gauss through the bilinear map of the cell, x = (1−s)(1−t) a +
+// s(1−t) b + s t c + (1−s) t d, weight |x_s × x_t|; for a triangle (d = a)
+// that is the collapsed (Duffy) rule, its Jacobian ∝ s.
+double outer_sum(const Quad& q, const Inner& in, int order) {
   const GaussRule& g = gauss_legendre(order);
-  const Vec3 e1 = t.b - t.a, e2 = t.c - t.b;
-  const double J = e1.cross(e2).norm();
   double sum = 0.0;
   for (int i = 0; i < order; ++i)
     for (int j = 0; j < order; ++j) {
-      const double s = g.x[i], w = g.w[i] * g.w[j] * s * J;
-      sum += in.at(t.a + s * e1 + s * g.x[j] * e2, t.n * w);
+      const double s = g.x[i], t = g.x[j];
+      const Vec3 x = (1 - s) * (1 - t) * q.a + s * (1 - t) * q.b + s * t * q.c + (1 - s) * t * q.d;
+      const Vec3 xs = (1 - t) * (q.b - q.a) + t * (q.c - q.d), xt = (1 - s) * (q.d - q.a) + s * (q.c - q.b);
+      sum += in.at(x, q.n * (g.w[i] * g.w[j] * xs.cross(xt).norm()));
     }
   return sum;
 }
@@ -97,7 +105,7 @@ double outer_sum(const Region& o, const Inner& in, int order) {
 // their sum meets the budget. (Halving the budget with the cell instead
 // would refine a cell crossed by a kink line far beyond need: its error
 // falls like h³ while an equal share of the budget falls like h².)
-// Cell: a Region (parameter box) or a Tri (planar triangle).
+// Cell: a Region (parameter box) or a Quad (planar cell).
 template <class Cell>
 struct Leaf {
   Cell cell;
@@ -189,7 +197,7 @@ double polygon_area(const std::vector<Vec3>& poly) {
 // the integrand is smooth on each cell and the nested Gauss estimate can be
 // trusted; uncut, halving towards each kink line converges only
 // algebraically (n = 4 of the plate benchmark: 26.6 s uncut).
-std::vector<Tri> cut_at_kinks(const ConvexOutline& outer, const ConvexOutline& target,
+std::vector<Quad> cut_at_kinks(const ConvexOutline& outer, const ConvexOutline& target,
                               const std::vector<const std::vector<Vec3>*>& blockers) {
   constexpr size_t kMaxCells = 64;
   // What the outer side's points see: the target in front of the outer
@@ -231,10 +239,14 @@ std::vector<Tri> cut_at_kinks(const ConvexOutline& outer, const ConvexOutline& t
     }
     cells.swap(next);
   }
-  std::vector<Tri> tris;
+  // Each convex cell as a fan of quadrilaterals (and a last triangle).
+  std::vector<Quad> quads;
   for (const auto& cell : cells)
-    for (size_t k = 1; k + 1 < cell.size(); ++k) tris.push_back({cell[0], cell[k], cell[k + 1], outer.normal});
-  return tris;
+    for (size_t k = 1; k + 1 < cell.size(); k += 2) {
+      const Vec3& d = k + 2 < cell.size() ? cell[k + 2] : cell[0];
+      quads.push_back({cell[0], cell[k], cell[k + 1], d, outer.normal});
+    }
+  return quads;
 }
 
 }  // namespace
