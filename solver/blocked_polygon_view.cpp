@@ -5,8 +5,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/gauss_legendre.h"
+
 namespace vfs {
 namespace {
+
+// Gauss points per φ-piece of the ball's hidden view (smooth pieces; checked
+// against the whole-ball closed form in tests/test_obstruction.cpp).
+constexpr int kBallOrder = 20;
 
 struct P2 { double x, y; };
 
@@ -191,6 +197,132 @@ double blocked_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutline
     }
   }
   return total;
+}
+
+bool ball_hidden_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutline& target, const Vec3& c,
+                                 double R, double& out) {
+  const Vec3& n = target.normal;
+  const Vec3& t0 = target.v[0];
+  const double sp = n.dot(p - t0);
+  const Vec3 cp = c - p;
+  const double d = cp.norm();
+  // The ball between p and the plane, p outside it (with a margin for the
+  // rounding of the tests below).
+  if (!(sp > 0 && n.dot(c - t0) > R * (1 + 1e-12) && d > R * (1 + 1e-9))) return false;
+  if (m.dot(cp) <= -R) {  // the ball wholly behind p's tangent plane
+    out = 0.0;
+    return true;
+  }
+  // Target clipped by p's tangent plane, as in blocked_view_of_polygon.
+  const Vec3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  auto to2 = [&](const Vec3& x) { return P2{e1.dot(x - t0), e2.dot(x - t0)}; };
+  Poly2 T;
+  for (const Vec3& x : target.v) T.push_back(to2(x));
+  if (signed_area(T) < 0) std::reverse(T.begin(), T.end());
+  T = clip(T, m.dot(e1), m.dot(e2), m.dot(t0 - p));
+  out = 0.0;
+  if (T.size() < 3) return true;
+  Poly3 Tv;  // relative to p
+  for (const P2& q : T) Tv.push_back(Vec3(t0 + q.x * e1 + q.y * e2 - p));
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& x : Tv) centroid += x;
+  double span = 0;
+  for (const Vec3& x : Tv) span = std::max(span, (x - Tv[0]).norm());
+  Poly3 walls;
+  for (size_t k = 0; k < Tv.size(); ++k) {
+    // An edge of round-off length (the tangent plane's clip through a
+    // vertex, p on the plane of a target edge) has no direction: its wall
+    // would be noise, and normalised it would cut the cone anywhere.
+    const Vec3& x = Tv[k];
+    const Vec3& y = Tv[(k + 1) % Tv.size()];
+    if ((y - x).norm() <= 1e-9 * span) continue;
+    Vec3 w = x.cross(y);
+    const double wn = w.norm();
+    if (wn == 0) continue;
+    w /= wn;
+    if (w.dot(centroid) < 0) w = -w;
+    walls.push_back(w);
+  }
+  // Polar frame about the cone's axis a.
+  const Vec3 a = cp / d, f1 = a.unitOrthogonal(), f2 = a.cross(f1);
+  const double alpha = std::asin(R / d), ca = std::cos(alpha), sa = std::sin(alpha);
+  // Certain shortcuts: the cone wholly outside one wall (nothing hidden), or
+  // wholly inside every wall (the whole ball hides: its closed form, and
+  // the tangent plane cuts nothing of the cone since m·a ≥ sin α then
+  // follows from the walls containing the cone and T lying in front of p).
+  bool inside = true;
+  for (const Vec3& w : walls) {
+    const double s = w.dot(a);  // sine of the axis' elevation over the wall
+    if (s <= -sa) return true;  // out = 0
+    inside = inside && s >= sa;
+  }
+  if (inside) {
+    out = R * R * m.dot(cp) / (d * d * d);
+    return true;
+  }
+  // Breakpoints in φ: where a wall crosses the rim (β = α), and the corners
+  // of P (both orientations of each corner ray).
+  std::array<double, 64> br;
+  int nb = 0;
+  auto phi_of = [&](const Vec3& x) { return std::atan2(f2.dot(x), f1.dot(x)); };
+  for (const Vec3& w : walls) {
+    // w·d(α, φ) = ca (w·a) + sa (w·f1 cos φ + w·f2 sin φ) = 0.
+    const double A = w.dot(a), B1 = w.dot(f1), B2 = w.dot(f2), rho = std::hypot(B1, B2);
+    if (rho * sa <= std::abs(A) * ca) continue;
+    const double psi = std::atan2(B2, B1), delta = std::acos(std::clamp(-A * ca / (rho * sa), -1.0, 1.0));
+    br[nb++] = psi + delta, br[nb++] = psi - delta;
+  }
+  for (const Vec3& x : Tv) br[nb++] = phi_of(x);
+  for (int k = 0; k < nb; ++k) {  // into [0, 2π)
+    br[k] = std::fmod(br[k], 2 * std::numbers::pi);
+    if (br[k] < 0) br[k] += 2 * std::numbers::pi;
+  }
+  std::sort(br.begin(), br.begin() + nb);
+  br[nb++] = br[0] + 2 * std::numbers::pi;
+  const double ma = m.dot(a), m1 = m.dot(f1), m2 = m.dot(f2);
+  // ∫ (m·d) sin β dβ over the allowed β of the radial arc at φ.
+  auto radial = [&](double phi) {
+    const double cf = std::cos(phi), sf = std::sin(phi);
+    const Vec3 e = cf * f1 + sf * f2;
+    double lo = 0.0, hi = alpha;
+    for (const Vec3& w : walls) {
+      // w·d(β) = A cos β + B sin β ≥ 0 on β ∈ [0, π/2).
+      const double A = w.dot(a), B = w.dot(e);
+      if (A >= 0) {
+        if (B < 0) hi = std::min(hi, std::atan2(A, -B));
+      } else {
+        if (B <= 0) return 0.0;
+        lo = std::max(lo, std::atan2(-A, B));
+      }
+      if (hi <= lo) return 0.0;
+    }
+    const double me = m1 * cf + m2 * sf;
+    const double sl = std::sin(lo), sh = std::sin(hi);
+    return ma * 0.5 * (sh * sh - sl * sl) + me * (0.5 * (hi - lo) - 0.25 * (std::sin(2 * hi) - std::sin(2 * lo)));
+  };
+  // Each piece by Gauss at two orders, halved where they differ: near
+  // grazing views (p close to the target's plane) a piece can hold a
+  // near-singularity that no breakpoint marks (measured: 1e-5 off at 20
+  // points, p 1e-3 from the plane).
+  const GaussRule& g1 = gauss_legendre(kBallOrder / 2);
+  const GaussRule& g2 = gauss_legendre(kBallOrder);
+  const double goal = 1e-14 * (R * R / (d * d)) * m.norm();
+  auto gauss = [&](const GaussRule& g, double pa, double pb) {
+    double s = 0.0;
+    for (size_t i = 0; i < g.x.size(); ++i) s += g.w[i] * radial(pa + g.x[i] * (pb - pa));
+    return s * (pb - pa);
+  };
+  auto piece = [&](auto&& self, double pa, double pb, int depth) -> double {
+    const double coarse = gauss(g1, pa, pb), fine = gauss(g2, pa, pb);
+    if (std::abs(fine - coarse) <= goal || depth >= 30) return fine;
+    const double mid = 0.5 * (pa + pb);
+    return self(self, pa, mid, depth + 1) + self(self, mid, pb, depth + 1);
+  };
+  double total = 0.0;
+  for (int k = 0; k + 1 < nb; ++k)
+    if (br[k + 1] > br[k]) total += piece(piece, br[k], br[k + 1], 0);
+  out = total * std::numbers::inv_pi;
+  return true;
 }
 
 }  // namespace vfs

@@ -21,4 +21,17 @@ struct ConvexOutline {
 double blocked_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutline& target,
                                const std::vector<const std::vector<Vec3>*>& blockers);
 
+// The same for one ball (centre c, radius R) as the only blocker, exact:
+// the directions from p that meet the ball form a circular cone C (axis
+// c − p, half-angle asin(R/|c − p|)), those that reach the target the
+// pyramid P over it, and the hidden view is (1/π) ∫_{C ∩ P} m·d dω. In polar
+// coordinates (β, φ) about the cone's axis each wall of P bounds β in closed
+// form, the β integral is elementary, and the φ integral is Gauss on the
+// pieces between the φ where a wall meets the cone's rim or a corner of P
+// lies — smooth there. Needs the ball strictly between p and the target's
+// plane (every direction through it reaches the plane behind it) and p
+// outside it; returns false, leaving `out` alone, otherwise.
+bool ball_hidden_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutline& target, const Vec3& c,
+                                 double R, double& out);
+
 }  // namespace vfs

@@ -13,7 +13,11 @@
 namespace vfs {
 namespace {
 
-constexpr int kStartOrder = 3;        // outer Gauss order, and n + 2 for the estimate
+// Outer Gauss order, and n + 2 for the estimate: 3 on the polygon path's
+// cells (smooth there, see cut_at_kinks), 4 on parameter boxes (whose outer
+// integrand may have kinks inside).
+template <class Cell>
+constexpr int kStartOrder = 4;
 constexpr int kMaxDepth = 24;         // outer halvings
 // Work cap per pair (inner evaluations and shadow rays): beyond it leaves
 // are accepted as they are and flagged hard, never silently.
@@ -31,8 +35,14 @@ struct Inner {
   ConvexOutline outline;
   std::vector<const std::vector<Vec3>*> blockers;
   RayCount& count;
+  const Occluder* ball = nullptr;  // the one candidate, a whole sphere, over a polygon target
 
   double at(const Vec3& p, const Vec3& m) const {
+    double v;
+    if (ball && ball_hidden_view_of_polygon(p, m, outline, ball->ball_center, ball->ball_radius, v)) {
+      ++count.evaluations;
+      return v;
+    }
     if (exact) {
       ++count.evaluations;
       return blocked_view_of_polygon(p, m, outline, blockers);
@@ -47,6 +57,9 @@ struct Quad {
   Vec3 a, b, c, d, n;
   bool triangle() const { return d == a; }
 };
+
+template <>
+constexpr int kStartOrder<Quad> = 3;
 
 void split_cell(const Region& r, Region& first, Region& second) { split_region(r, first, second); }
 std::tuple<double, double, double> key(const Region& r) { return {r.box.u0, r.box.v0, 0.0}; }
@@ -115,8 +128,8 @@ struct Leaf {
 
 template <class Cell>
 Leaf<Cell> evaluate(const Cell& o, const Inner& in, int depth) {
-  const double lo = outer_sum(o, in, kStartOrder);
-  const double hi = outer_sum(o, in, kStartOrder + 2);
+  const double lo = outer_sum(o, in, kStartOrder<Cell>);
+  const double hi = outer_sum(o, in, kStartOrder<Cell> + 2);
   return {o, hi, kSafety * std::abs(hi - lo), depth};
 }
 
@@ -257,13 +270,18 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   for (int k : candidates) blockers_polygons = blockers_polygons && !occ.items()[k].outline.empty();
   // The inner side: a polygon when the exact inner integral applies, else
   // the larger side (the outer integrand is then the smoother).
+  // A whole sphere alone: exact over a polygon target too.
+  const Occluder* ball =
+      candidates.size() == 1 && occ.items()[candidates[0]].ball ? &occ.items()[candidates[0]] : nullptr;
   ConvexOutline outline;
-  const bool b_exact = blockers_polygons && polygon_outline(b, outline);
-  const bool a_exact = !b_exact && blockers_polygons && polygon_outline(a, outline);
-  const bool inner_is_b = b_exact || (!a_exact && b.area >= a.area);
+  const bool b_poly = (blockers_polygons || ball) && polygon_outline(b, outline);
+  const bool a_poly = !b_poly && (blockers_polygons || ball) && polygon_outline(a, outline);
+  const bool inner_is_b = b_poly || (!a_poly && b.area >= a.area);
   const Region& inner = inner_is_b ? b : a;
   const Region& outer = inner_is_b ? a : b;
-  Inner in{inner, occ, candidates, b_exact || a_exact, outline, {}, count};
+  const bool exact = blockers_polygons && (b_poly || a_poly);
+  Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball};
+  if (!(b_poly || a_poly)) in.ball = nullptr;
   for (int k : candidates) in.blockers.push_back(&occ.items()[k].outline);
   PairEstimate total;
   ConvexOutline outer_outline;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
+
+#include "geometry/convex_body.h"
 
 #include "solver/patches.h"
 
@@ -156,6 +159,14 @@ Occluders::Occluders(const Scene& scene) {
       o.surface = int(s);
       o.whole = make_region(*o.shape, 1.0, o.shape->domain());
       o.planar = o.shape->planar();
+      if (surf.type == "sphere") {
+        const ParamBox d = o.shape->domain();
+        const ConvexBody body = o.shape->enclosing_body();
+        if (body.kind == ConvexBody::Kind::ball && d.u0 <= 1e-12 && d.u1 >= std::numbers::pi - 1e-12 &&
+            d.dv() >= 2 * std::numbers::pi - 1e-12) {
+          o.ball = true, o.ball_center = body.center, o.ball_radius = body.radius;
+        }
+      }
       if (o.planar) {
         o.normal = o.whole.cone.axis.normalized();
         if (o.whole.hull_size == 4) {

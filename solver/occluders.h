@@ -30,6 +30,11 @@ struct Occluder {
   // plate): it blocks exactly the same segments, so this one is never a
   // candidate.
   int duplicate_of = -1;
+  // A whole sphere (θ over [0, π], φ over 360°): the exact ball formula of
+  // blocked_polygon_view.h applies.
+  bool ball = false;
+  Vec3 ball_center;
+  double ball_radius = 0;
 };
 
 enum class Shadowing {
