@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <tuple>
+#include <utility>
 
+#include "bench/closed_forms.h"
 #include "geometry/cone.h"
 #include "geometry/disk.h"
 #include "geometry/frame.h"
@@ -14,6 +17,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "io/scene.h"
+#include "solver/blocked_polygon_view.h"
 #include "solver/compute.h"
 #include "solver/obstructed_pair.h"
 #include "solver/patches.h"
@@ -138,20 +142,101 @@ surfaces:
 }
 
 TEST(Obstruction, CubeWithPlateClosesAndNeverExceedsUnobstructed) {
-  // At 1e-4 to keep CI fast: the walls' patches straddle the plate's plane,
-  // which puts kinks into the outer integrand that only halving resolves.
-  const ViewFactorResult on = run(cube_with_plate(), Obstruction::automatic, 1, 1e-4);
-  const ViewFactorResult off = run(cube_with_plate(), Obstruction::off, 1, 1e-4);
+  // The walls' patches straddle the plate's plane: the outer side is cut
+  // along the kink lines (obstructed_pair.cpp), so 1e-6 is cheap.
+  const ViewFactorResult on = run(cube_with_plate(), Obstruction::automatic, 1, 1e-6);
+  const ViewFactorResult off = run(cube_with_plate(), Obstruction::off, 1, 1e-6);
   ASSERT_EQ(on.obstruction_computed, 1);
   EXPECT_GT(on.pairs_partly_obstructed, 0);
   const int n = int(on.view_factors.rows());
   for (int i = 0; i < n; ++i) {
-    EXPECT_NEAR(on.view_factors.row(i).sum(), 1.0, 1e-4) << "row " << i;
+    EXPECT_NEAR(on.view_factors.row(i).sum(), 1.0, 1e-6) << "row " << i;
     for (int j = 0; j < n; ++j) EXPECT_LE(on.view_factors(i, j), off.view_factors(i, j) + 1e-12);
   }
-  const ViewFactorResult two = run(cube_with_plate(), Obstruction::automatic, 2, 1e-4);
+  const ViewFactorResult two = run(cube_with_plate(), Obstruction::automatic, 2, 1e-6);
   EXPECT_EQ(0, std::memcmp(on.view_factors.data(), two.view_factors.data(), sizeof(double) * n * n));
   EXPECT_EQ(on.shadow_rays, two.shadow_rays);
+}
+
+// The benchmark's scene (bench/obstruction_bench.cpp) at 4 × 4 patches a
+// face, 2 × 2 on each side of the plate, at 1e-6: raw rows sum to 1, and
+// the patch pairs nothing can obstruct match the rectangle closed forms
+// (bench/closed_forms.h, view-factor algebra): plate_up → ceiling and
+// plate_down → floor (parallel, gap 0.5), plate_up → upper half of the wall
+// x = 1 (perpendicular, apart). Every patch is a square: extents from
+// centroid and area.
+TEST(Obstruction, PlateBenchmarkSceneMatchesRectangleClosedForms) {
+  std::string text = cube_with_plate();
+  for (const char* face : {"z0", "z1", "x0", "x1", "y0", "y1"}) {
+    const std::string key = std::string("name: ") + face + ",";
+    const size_t at = text.find(key), end = text.find('}', at);
+    text.insert(end, ", patches: [4, 4]");
+  }
+  for (const char* side : {"plate_up", "plate_down"}) {
+    const size_t at = text.find(side), end = text.find('}', at);
+    text.insert(end, ", patches: [2, 2]");
+  }
+  const ViewFactorResult r = run(text, Obstruction::automatic, 2, 1e-6);
+  ASSERT_EQ(r.view_factors.rows(), 6 * 16 + 2 * 4);
+  EXPECT_GT(r.pairs_partly_obstructed, 0);
+  EXPECT_GT(r.pairs_hidden, 0);
+  for (int i = 0; i < r.view_factors.rows(); ++i) EXPECT_NEAR(r.view_factors.row(i).sum(), 1.0, 1e-6) << i;
+  auto c = [&](int i, int axis) { return (long double)r.patch_centroid(i, axis); };
+  auto h = [&](int i) { return 0.5L * std::sqrt((long double)r.patch_area[i]); };
+  const int z0 = 0, z1 = 16, x1 = 48, up = 96, down = 100;
+  int checked = 0;
+  for (int k = 0; k < 4; ++k) {
+    for (int l = 0; l < 16; ++l) {
+      for (auto [i, j] : {std::pair{up + k, z1 + l}, std::pair{down + k, z0 + l}}) {
+        const long double s = bench::parallel_exchange(c(i, 0) - h(i), c(i, 0) + h(i), c(i, 1) - h(i),
+                                                       c(i, 1) + h(i), c(j, 0) - h(j), c(j, 0) + h(j),
+                                                       c(j, 1) - h(j), c(j, 1) + h(j), 0.5L);
+        EXPECT_NEAR(r.view_factors(i, j), double(s / (long double)r.patch_area[i]), 1e-6) << i << " " << j;
+        ++checked;
+      }
+      const int i = up + k, j = x1 + l;
+      if (c(j, 2) < 0.5L) continue;
+      // Wall x = 1 as the plane X = 1 − x = 0, height Z = z − 0.5 over the plate.
+      const long double s = bench::perpendicular_exchange(1 - c(i, 0) - h(i), 1 - c(i, 0) + h(i), c(i, 1) - h(i),
+                                                          c(i, 1) + h(i), c(j, 1) - h(j), c(j, 1) + h(j),
+                                                          c(j, 2) - h(j) - 0.5L, c(j, 2) + h(j) - 0.5L);
+      EXPECT_NEAR(r.view_factors(i, j), double(s / (long double)r.patch_area[i]), 1e-6) << i << " " << j;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 4 * 16 * 2 + 4 * 8);
+}
+
+// The exact hidden view behind a ball (blocked_polygon_view.h), where the
+// ball's cone crosses the pyramid walls: over targets that tile a square
+// whose pyramid holds the whole cone, the hidden parts add up to the whole
+// sphere's closed form F(p → sphere) = R² m̂·(c − p)/|c − p|³.
+TEST(BlockedView, BallHiddenPartsOfATilingAddUpToTheWholeSphere) {
+  const Vec3 p(0, 0, 0), m = Vec3(0.1, 0.2, 1.0).normalized() * 2.0;
+  for (const auto& [c, R, sx, sy] : {std::tuple{Vec3(0.2, -0.1, 1.0), 0.4, 0.0, 0.0},
+                                     std::tuple{Vec3(0.2, -0.1, 1.0), 0.4, 0.15, -0.05},
+                                     std::tuple{Vec3(-0.5, 0.7, 1.4), 0.3, -0.5, 0.9}}) {
+    const double exact = R * R * m.dot(c - p) / std::pow((c - p).norm(), 3);
+    double sum = 0;
+    // The square [−3, 3]² at z = 2, facing down, cut at x = sx and y = sy.
+    for (auto [x0, x1] : {std::pair{-3.0, sx}, std::pair{sx, 3.0}})
+      for (auto [y0, y1] : {std::pair{-3.0, sy}, std::pair{sy, 3.0}}) {
+        ConvexOutline t;
+        t.v = {Vec3(x0, y0, 2), Vec3(x0, y1, 2), Vec3(x1, y1, 2), Vec3(x1, y0, 2)};
+        t.normal = Vec3(0, 0, -1);
+        double v = -1;
+        ASSERT_TRUE(ball_hidden_view_of_polygon(p, m, t, c, R, v));
+        EXPECT_GE(v, 0.0);
+        sum += v;
+      }
+    EXPECT_NEAR(sum, exact, 1e-13 * exact) << c.transpose();
+  }
+  // The ball beyond the target's plane: not for this formula.
+  ConvexOutline t;
+  t.v = {Vec3(-1, -1, 2), Vec3(-1, 1, 2), Vec3(1, 1, 2), Vec3(1, -1, 2)};
+  t.normal = Vec3(0, 0, -1);
+  double v = -1;
+  EXPECT_FALSE(ball_hidden_view_of_polygon(p, m, t, Vec3(0, 0, 2.5), 0.4, v));
 }
 
 // ------------------------------------------- curved: concentric surfaces
