@@ -181,6 +181,17 @@ bool polygon_outline(const Region& r, ConvexOutline& out) {
   return out.v.size() >= 3;
 }
 
+// The cells below are cut by half-space clipping, which needs a convex
+// outline (a planar bilinear quad may be a dart).
+bool is_convex(const ConvexOutline& o) {
+  const size_t n = o.v.size();
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3 e1 = o.v[(k + 1) % n] - o.v[k], e2 = o.v[(k + 2) % n] - o.v[(k + 1) % n];
+    if (e1.cross(e2).dot(o.normal) * (o.v[1] - o.v[0]).cross(o.v[2] - o.v[1]).dot(o.normal) < 0) return false;
+  }
+  return true;
+}
+
 // Keeps the part of the convex polygon `poly` where w·x ≥ c.
 std::vector<Vec3> clip_plane(const std::vector<Vec3>& poly, const Vec3& w, double c) {
   std::vector<Vec3> out;
@@ -285,7 +296,7 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   for (int k : candidates) in.blockers.push_back(&occ.items()[k].outline);
   PairEstimate total;
   ConvexOutline outer_outline;
-  if (in.exact && polygon_outline(outer, outer_outline))
+  if (in.exact && polygon_outline(outer, outer_outline) && is_convex(outer_outline))
     adapt(cut_at_kinks(outer_outline, outline, in.blockers), in, budget, total);
   else
     adapt(std::vector<Region>{outer}, in, budget, total);

@@ -107,7 +107,8 @@ bool shaft_misses_outline(const Occluder& o, const Region& a, const Region& b, d
     for (int k = 0; k < r->hull_size; ++k) h[nh++] = r->hull[k];
   const Vec3& o0 = o.outline[0];
   for (int k = 0; k < nh; ++k) s[k] = o.normal.dot(h[k] - o0);
-  std::array<P2, 16 + 64> pts, hull;
+  std::array<P2, 16 + 64> pts;
+  std::array<P2, 2 * (16 + 64)> hull;  // the monotone chain writes up to 2n entries
   int np = 0;
   auto add = [&](const Vec3& x) { pts[np++] = P2{o.e1.dot(x - o0), o.e2.dot(x - o0)}; };
   for (int k = 0; k < nh; ++k) {
