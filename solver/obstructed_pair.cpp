@@ -7,12 +7,17 @@
 #include <vector>
 
 #include "solver/blocked_polygon_view.h"
+#include "solver/gauss_legendre.h"
 #include "solver/point_set.h"
 
 namespace vfs {
 namespace {
 
-constexpr int kStartOrder = 4;        // outer Gauss order, and n + 2 for the estimate
+// Outer Gauss order, and n + 2 for the estimate: 3 on the polygon path's
+// cells (smooth there, see cut_at_kinks), 4 on parameter boxes (whose outer
+// integrand may have kinks inside).
+template <class Cell>
+constexpr int kStartOrder = 4;
 constexpr int kMaxDepth = 24;         // outer halvings
 // Work cap per pair (inner evaluations and shadow rays): beyond it leaves
 // are accepted as they are and flagged hard, never silently.
@@ -30,8 +35,14 @@ struct Inner {
   ConvexOutline outline;
   std::vector<const std::vector<Vec3>*> blockers;
   RayCount& count;
+  const Occluder* ball = nullptr;  // the one candidate, a whole sphere, over a polygon target
 
   double at(const Vec3& p, const Vec3& m) const {
+    double v;
+    if (ball && ball_hidden_view_of_polygon(p, m, outline, ball->ball_center, ball->ball_radius, v)) {
+      ++count.evaluations;
+      return v;
+    }
     if (exact) {
       ++count.evaluations;
       return blocked_view_of_polygon(p, m, outline, blockers);
@@ -39,6 +50,60 @@ struct Inner {
     return blocked_view_of_region(p, m, target, occ, cand, kInnerOrder, count);
   }
 };
+
+// A planar convex quadrilateral cell of the outer side (a, b, c, d in
+// order) with its front unit normal; a triangle has d == a.
+struct Quad {
+  Vec3 a, b, c, d, n;
+  bool triangle() const { return d == a; }
+};
+
+template <>
+constexpr int kStartOrder<Quad> = 3;
+
+void split_cell(const Region& r, Region& first, Region& second) { split_region(r, first, second); }
+std::tuple<double, double, double> key(const Region& r) { return {r.box.u0, r.box.v0, 0.0}; }
+
+// A quadrilateral is halved between the midpoints of its longer pair of
+// opposite edges, a triangle across its longest edge.
+void split_cell(const Quad& q, Quad& first, Quad& second) {
+  if (q.triangle()) {
+    Vec3 a = q.a, b = q.b, c = q.c;
+    const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
+    if (bc >= ab && bc >= ca) std::tie(a, b, c) = std::make_tuple(b, c, a);
+    else if (ca >= ab && ca >= bc) std::tie(a, b, c) = std::make_tuple(c, a, b);
+    const Vec3 m = 0.5 * (a + b);  // ab is now the longest
+    first = {a, m, c, a, q.n}, second = {m, b, c, m, q.n};
+    return;
+  }
+  if ((q.b - q.a).squaredNorm() + (q.d - q.c).squaredNorm() >= (q.c - q.b).squaredNorm() + (q.a - q.d).squaredNorm()) {
+    const Vec3 m1 = 0.5 * (q.a + q.b), m2 = 0.5 * (q.c + q.d);
+    first = {q.a, m1, m2, q.d, q.n}, second = {m1, q.b, q.c, m2, q.n};
+  } else {
+    const Vec3 m1 = 0.5 * (q.b + q.c), m2 = 0.5 * (q.d + q.a);
+    first = {q.a, q.b, m1, m2, q.n}, second = {m2, m1, q.c, q.d, q.n};
+  }
+}
+std::tuple<double, double, double> key(const Quad& q) {
+  const Vec3 c = q.a + q.b + q.c + q.d;
+  return {c.x(), c.y(), c.z()};
+}
+
+// Tensor Gauss through the bilinear map of the cell, x = (1−s)(1−t) a +
+// s(1−t) b + s t c + (1−s) t d, weight |x_s × x_t|; for a triangle (d = a)
+// that is the collapsed (Duffy) rule, its Jacobian ∝ s.
+double outer_sum(const Quad& q, const Inner& in, int order) {
+  const GaussRule& g = gauss_legendre(order);
+  double sum = 0.0;
+  for (int i = 0; i < order; ++i)
+    for (int j = 0; j < order; ++j) {
+      const double s = g.x[i], t = g.x[j];
+      const Vec3 x = (1 - s) * (1 - t) * q.a + s * (1 - t) * q.b + s * t * q.c + (1 - s) * t * q.d;
+      const Vec3 xs = (1 - t) * (q.b - q.a) + t * (q.c - q.d), xt = (1 - s) * (q.d - q.a) + s * (q.c - q.b);
+      sum += in.at(x, q.n * (g.w[i] * g.w[j] * xs.cross(xt).norm()));
+    }
+  return sum;
+}
 
 double outer_sum(const Region& o, const Inner& in, int order) {
   PointSet pts;
@@ -53,46 +118,53 @@ double outer_sum(const Region& o, const Inner& in, int order) {
 // their sum meets the budget. (Halving the budget with the cell instead
 // would refine a cell crossed by a kink line far beyond need: its error
 // falls like h³ while an equal share of the budget falls like h².)
+// Cell: a Region (parameter box) or a Quad (planar cell).
+template <class Cell>
 struct Leaf {
-  Region region;
+  Cell cell;
   double value, error;
   int depth;
 };
 
-Leaf evaluate(const Region& o, const Inner& in, int depth) {
-  const double lo = outer_sum(o, in, kStartOrder);
-  const double hi = outer_sum(o, in, kStartOrder + 2);
+template <class Cell>
+Leaf<Cell> evaluate(const Cell& o, const Inner& in, int depth) {
+  const double lo = outer_sum(o, in, kStartOrder<Cell>);
+  const double hi = outer_sum(o, in, kStartOrder<Cell> + 2);
   return {o, hi, kSafety * std::abs(hi - lo), depth};
 }
 
-void adapt(const Region& o, const Inner& in, double budget, PairEstimate& total) {
-  auto less = [](const Leaf& x, const Leaf& y) { return x.error < y.error; };
-  std::vector<Leaf> heap{evaluate(o, in, 0)};
-  double error = heap[0].error;
+template <class Cell>
+void adapt(const std::vector<Cell>& start, const Inner& in, double budget, PairEstimate& total) {
+  auto less = [](const Leaf<Cell>& x, const Leaf<Cell>& y) { return x.error < y.error; };
+  std::vector<Leaf<Cell>> heap;
+  double error = 0.0;
+  for (const Cell& o : start) {
+    heap.push_back(evaluate(o, in, 0));
+    error += heap.back().error;
+  }
+  std::make_heap(heap.begin(), heap.end(), less);
   bool capped = false;
-  while (error > budget) {
+  while (error > budget && !heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), less);
-    const Leaf worst = heap.back();
+    const Leaf<Cell> worst = heap.back();
     if (worst.depth >= kMaxDepth || in.count.evaluations + in.count.rays > kMaxWork) {
       std::push_heap(heap.begin(), heap.end(), less);
       capped = true;
       break;
     }
     heap.pop_back();
-    Region c1, c2;
-    split_region(worst.region, c1, c2);
+    Cell c1, c2;
+    split_cell(worst.cell, c1, c2);
     error -= worst.error;
-    for (const Region* c : {&c1, &c2}) {
+    for (const Cell* c : {&c1, &c2}) {
       heap.push_back(evaluate(*c, in, worst.depth + 1));
       error += heap.back().error;
       std::push_heap(heap.begin(), heap.end(), less);
     }
   }
-  // Sum in a fixed order (by parameter box), independent of heap history.
-  std::sort(heap.begin(), heap.end(), [](const Leaf& x, const Leaf& y) {
-    return std::tie(x.region.box.u0, x.region.box.v0) < std::tie(y.region.box.u0, y.region.box.v0);
-  });
-  for (const Leaf& l : heap) total.value += l.value, total.error += l.error;
+  // Sum in a fixed order (by position), independent of heap history.
+  std::sort(heap.begin(), heap.end(), [](const Leaf<Cell>& x, const Leaf<Cell>& y) { return key(x.cell) < key(y.cell); });
+  for (const auto& l : heap) total.value += l.value, total.error += l.error;
   total.hard = capped && total.error > budget;
 }
 
@@ -109,6 +181,98 @@ bool polygon_outline(const Region& r, ConvexOutline& out) {
   return out.v.size() >= 3;
 }
 
+// The cells below are cut by half-space clipping, which needs a convex
+// outline (a planar bilinear quad may be a dart).
+bool is_convex(const ConvexOutline& o) {
+  const size_t n = o.v.size();
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3 e1 = o.v[(k + 1) % n] - o.v[k], e2 = o.v[(k + 2) % n] - o.v[(k + 1) % n];
+    if (e1.cross(e2).dot(o.normal) * (o.v[1] - o.v[0]).cross(o.v[2] - o.v[1]).dot(o.normal) < 0) return false;
+  }
+  return true;
+}
+
+// Keeps the part of the convex polygon `poly` where w·x ≥ c.
+std::vector<Vec3> clip_plane(const std::vector<Vec3>& poly, const Vec3& w, double c) {
+  std::vector<Vec3> out;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const Vec3& a = poly[k];
+    const Vec3& b = poly[(k + 1) % poly.size()];
+    const double da = w.dot(a) - c, db = w.dot(b) - c;
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+double polygon_area(const std::vector<Vec3>& poly) {
+  Vec3 s = Vec3::Zero();
+  for (size_t k = 0; k < poly.size(); ++k) s += poly[k].cross(poly[(k + 1) % poly.size()]);
+  return 0.5 * s.norm();
+}
+
+// The outer side cut where its integrand has kinks, as triangles. With p on
+// a planar outer side, the hidden polygon changes shape where the shadow of
+// a blocker vertex crosses the line of a target (or other blocker's) edge,
+// or the shadow of a blocker edge a target vertex: p on the plane through
+// that vertex and edge. Where a blocker edge is parallel to a target edge
+// (the plate in a box) the hidden area's slope jumps there; elsewhere a
+// higher derivative does. Cut along every such plane that crosses the side,
+// the integrand is smooth on each cell and the nested Gauss estimate can be
+// trusted; uncut, halving towards each kink line converges only
+// algebraically (n = 4 of the plate benchmark: 26.6 s uncut).
+std::vector<Quad> cut_at_kinks(const ConvexOutline& outer, const ConvexOutline& target,
+                              const std::vector<const std::vector<Vec3>*>& blockers) {
+  constexpr size_t kMaxCells = 64;
+  // What the outer side's points see: the target in front of the outer
+  // plane, the blockers in front of the target's.
+  const Vec3& on = outer.normal;
+  std::vector<std::vector<Vec3>> polys{clip_plane(target.v, on, on.dot(outer.v[0]))};
+  for (const std::vector<Vec3>* b : blockers)
+    polys.push_back(clip_plane(*b, target.normal, target.normal.dot(target.v[0])));
+  std::vector<std::pair<Vec3, double>> planes;
+  const double size = std::sqrt(polygon_area(outer.v));
+  for (size_t i = 0; i < polys.size(); ++i)
+    for (size_t j = 0; j < polys.size(); ++j) {
+      if (i == j || (i > 0 && j > 0 && blockers.size() < 2)) continue;
+      const auto& pv = polys[i];  // vertices
+      const auto& pe = polys[j];  // edges
+      for (const Vec3& x : pv)
+        for (size_t k = 0; k < pe.size(); ++k) {
+          const Vec3 w = (pe[k] - x).cross(pe[(k + 1) % pe.size()] - pe[k]);
+          const double wn = w.norm();
+          if (wn > 0) planes.push_back({w / wn, w.dot(x) / wn});
+        }
+    }
+  std::vector<std::vector<Vec3>> cells{outer.v};
+  const double tiny = 1e-9 * size * size;
+  for (const auto& [w, c] : planes) {
+    std::vector<std::vector<Vec3>> next;
+    for (const auto& cell : cells) {
+      double lo = 1e300, hi = -1e300;
+      for (const Vec3& x : cell) lo = std::min(lo, w.dot(x) - c), hi = std::max(hi, w.dot(x) - c);
+      if (lo < -1e-12 * size && hi > 1e-12 * size && cells.size() + next.size() < kMaxCells) {
+        std::vector<Vec3> a = clip_plane(cell, w, c), b = clip_plane(cell, -w, -c);
+        // A sliver cut off is not worth its own quadrature.
+        if (a.size() >= 3 && b.size() >= 3 && polygon_area(a) > tiny && polygon_area(b) > tiny) {
+          next.push_back(std::move(a)), next.push_back(std::move(b));
+          continue;
+        }
+      }
+      next.push_back(cell);
+    }
+    cells.swap(next);
+  }
+  // Each convex cell as a fan of quadrilaterals (and a last triangle).
+  std::vector<Quad> quads;
+  for (const auto& cell : cells)
+    for (size_t k = 1; k + 1 < cell.size(); k += 2) {
+      const Vec3& d = k + 2 < cell.size() ? cell[k + 2] : cell[0];
+      quads.push_back({cell[0], cell[k], cell[k + 1], d, outer.normal});
+    }
+  return quads;
+}
+
 }  // namespace
 
 PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& occ,
@@ -117,16 +281,25 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   for (int k : candidates) blockers_polygons = blockers_polygons && !occ.items()[k].outline.empty();
   // The inner side: a polygon when the exact inner integral applies, else
   // the larger side (the outer integrand is then the smoother).
+  // A whole sphere alone: exact over a polygon target too.
+  const Occluder* ball =
+      candidates.size() == 1 && occ.items()[candidates[0]].ball ? &occ.items()[candidates[0]] : nullptr;
   ConvexOutline outline;
-  const bool b_exact = blockers_polygons && polygon_outline(b, outline);
-  const bool a_exact = !b_exact && blockers_polygons && polygon_outline(a, outline);
-  const bool inner_is_b = b_exact || (!a_exact && b.area >= a.area);
+  const bool b_poly = (blockers_polygons || ball) && polygon_outline(b, outline);
+  const bool a_poly = !b_poly && (blockers_polygons || ball) && polygon_outline(a, outline);
+  const bool inner_is_b = b_poly || (!a_poly && b.area >= a.area);
   const Region& inner = inner_is_b ? b : a;
   const Region& outer = inner_is_b ? a : b;
-  Inner in{inner, occ, candidates, b_exact || a_exact, outline, {}, count};
+  const bool exact = blockers_polygons && (b_poly || a_poly);
+  Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball};
+  if (!(b_poly || a_poly)) in.ball = nullptr;
   for (int k : candidates) in.blockers.push_back(&occ.items()[k].outline);
   PairEstimate total;
-  adapt(outer, in, budget, total);
+  ConvexOutline outer_outline;
+  if (in.exact && polygon_outline(outer, outer_outline) && is_convex(outer_outline))
+    adapt(cut_at_kinks(outer_outline, outline, in.blockers), in, budget, total);
+  else
+    adapt(std::vector<Region>{outer}, in, budget, total);
   return total;
 }
 
