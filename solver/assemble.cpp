@@ -37,11 +37,16 @@ AssemblyCounts assemble(const Scene& scene, const PatchLayout& layout,
   {
     std::vector<UpperEntry> row;  // reused: no allocation per row once grown
     row.reserve(n);
+    FarField::Row far_row;  // the batched far pairs of the current surface run
+    // Whole surface pairs facing each other wholly, unobstructed, adaptive:
+    // their far pairs go through the batched sweep.
+    const bool sweeps = options.order == 0 && !options.occluders;
 #pragma omp for schedule(dynamic, 1)
     for (int i = 0; i < n; ++i) {
       row.clear();
       const Surface& si = scene.surfaces[P[i].surface];
       const bool self_view = surface_sees_itself(si);
+      int sweep_lo = 0, sweep_hi = 0;  // the j run far_row holds
       for (int j = i; j < n; ++j) {
         if (stop()) {
           stopped = true;
@@ -55,6 +60,20 @@ AssemblyCounts assemble(const Scene& scene, const PatchLayout& layout,
         if (sf == SurfaceFacing::none) {
           ++culled;
           continue;
+        }
+        if (sweeps && sf == SurfaceFacing::all) {
+          if (j >= sweep_hi) {  // the first pair of this surface in the row
+            const int t = P[j].surface;
+            sweep_lo = j, sweep_hi = layout.first_patch[t] + layout.patch_count[t];
+            evals += far.sweep(i, sweep_lo, sweep_hi, kBudgetShare * options.tolerance, far_row);
+          }
+          if (far_row.order[j - sweep_lo] > 0) {
+            ++open;
+            const double v = far_row.value[j - sweep_lo];
+            const double err = far_row.error[j - sweep_lo] + 64 * kEpsilon * std::abs(v);
+            if (v != 0.0 || err != 0.0) row.push_back({j, v, err});
+            continue;
+          }
         }
         // Obstruction: no blocker in the shaft, certainly hidden, or partly.
         ShaftResult shaft;

@@ -53,7 +53,7 @@ bool single_planar_piece(const Surface& s) {
 // the same clone, so results stay bit-identical for any thread count.
 [[gnu::target_clones("avx512f", "avx2", "default")]]
 double small_kernel_sum(const PointSet& a, const PointSet& b) {
-  constexpr int kMaxPoints = FarField::kMaxOrder * FarField::kMaxOrder;
+  constexpr int kMaxPoints = FarField::kMaxNestedOrder * FarField::kMaxNestedOrder;
   const int na = a.size(), nb = b.size();
   const double* __restrict bx = b.x.data();
   const double* __restrict by = b.y.data();
@@ -97,7 +97,12 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
     p.polynomial_map = r.hull_size == 4;  // the shapes whose hull is their corners
     p.center = r.center, p.radius = r.radius, p.area = r.area;
     p.h = std::max(r.len_u, r.len_v);
-    for (int o = 1; o <= kMaxOrder; ++o) sample_box(*r.shape, r.sign, r.box, o, o, p.points[o - 1]);
+    const int top = p.polynomial_map ? kMaxOrder : kMaxNestedOrder;
+    for (int o = 1; o <= top; ++o) sample_box(*r.shape, r.sign, r.box, o, o, p.points[o - 1]);
+  }
+  for (int o = 1; o <= kMaxOrder; ++o) {
+    run_points_[o - 1] = PatchPoints(o * o, int(n));
+    for (size_t i = 0; i < n; ++i) run_points_[o - 1].set(int(i), patch_[i].points[o - 1]);
   }
   surfaces_ = scene.surfaces.size();
   facing_.assign(surfaces_ * surfaces_, SurfaceFacing::per_pair);
@@ -114,16 +119,22 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
 
 bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimate& out) const {
   const PatchData &a = patch_[i], &b = patch_[j];
-  if (!a.polynomial_map || !b.polynomial_map) return false;
+  const bool curved = !a.polynomial_map || !b.polynomial_map;
   budget = std::min(budget, row_budget_scale_ * layout_.patches[i].area * layout_.patches[j].area);
   const double dc = (a.center - b.center).norm();
   const double gap = dc - a.radius - b.radius;
   const double h = std::max(a.h, b.h);
   const double delta = 2.0 * gap / h;
   if (!(delta >= kCertainDelta)) return false;
-  if (!known_all &&
-      classify_facing(layout_.patches[i].region, layout_.patches[j].region) != Facing::all)
-    return false;
+  if (!known_all) {
+    const Region &ra = layout_.patches[i].region, &rb = layout_.patches[j].region;
+    const Facing f = classify_facing(ra, rb);
+    // Cones and spheres are loose for curved patches: the certain whole-body
+    // test decides the rest (the inside of a cylinder faces all of itself).
+    if (f == Facing::none || (f == Facing::partial && !(curved && front_sees_whole(ra, rb) &&
+                                                        front_sees_whole(rb, ra))))
+      return false;
+  }
   // The smallest n with C S̃ ρ^(−2n) ≤ budget, by repeated multiplication.
   const double rho = delta + std::sqrt(1.0 + delta * delta);
   const double rho2 = rho * rho;
@@ -136,12 +147,69 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   int order = 1;
   while (predicted > budget && order < kMaxOrder) predicted /= rho2, ++order;
   if (predicted > budget) return false;
+  if (curved) {
+    const double lo = order == 1 ? one_point : small_kernel_sum(a.points[order - 1], b.points[order - 1]);
+    const PointSet &pa = a.points[order + 1], &pb = b.points[order + 1];
+    const double hi = small_kernel_sum(pa, pb);
+    if (!(std::abs(hi - lo) + predicted <= budget)) return false;
+    out.value = hi;
+    out.error = std::abs(hi - lo) + predicted;
+    out.evaluations = 1 + (order == 1 ? 0 : int64_t(order) * order * order * order) +
+                      int64_t(pa.size()) * pb.size();
+    out.hard = false;
+    return true;
+  }
   const PointSet &pa = a.points[order - 1], &pb = b.points[order - 1];
   out.value = order == 1 ? one_point : small_kernel_sum(pa, pb);
   out.error = predicted;
   out.evaluations = int64_t(pa.size()) * pb.size() + (order == 1 ? 0 : 1);
   out.hard = false;
   return true;
+}
+
+int64_t FarField::sweep(int i, int j0, int j1, double share, Row& row) const {
+  const int n = j1 - j0;
+  row.order.assign(n, 0);
+  row.value.resize(n), row.error.resize(n), row.one.resize(n);
+  const PatchData& a = patch_[i];
+  if (n <= 0 || !a.polynomial_map) return 0;
+  int64_t evals = 0;
+  // One-point values of the whole run (needed for the rule's magnitude).
+  far_run_sum(a.points[0], run_points_[0], j0, j1, row.one.data());
+  const double area_i = layout_.patches[i].area;
+  for (int j = j0; j < j1; ++j) {
+    const PatchData& b = patch_[j];
+    if (!b.polynomial_map) continue;
+    const double area_j = layout_.patches[j].area;
+    const double budget =
+        std::min(share * std::min(area_i, area_j), row_budget_scale_ * area_i * area_j);
+    const double dc = (a.center - b.center).norm();
+    const double gap = dc - a.radius - b.radius;
+    const double delta = 2.0 * gap / std::max(a.h, b.h);
+    if (!(delta >= kCertainDelta)) continue;
+    const double rho = delta + std::sqrt(1.0 + delta * delta);
+    const double rho2 = rho * rho;
+    const double one_point = row.one[j - j0];
+    const double bound = a.area * b.area / (std::numbers::pi * dc * dc);
+    double predicted = kRuleConstant * (one_point > 0 ? one_point : bound) / rho2;
+    int order = 1;
+    while (predicted > budget && order < kMaxOrder) predicted /= rho2, ++order;
+    if (predicted > budget) continue;
+    row.order[j - j0] = int8_t(order);
+    row.error[j - j0] = predicted;
+    row.value[j - j0] = one_point;
+    evals += order == 1 ? 1 : 1 + int64_t(order) * order * order * order;
+  }
+  // Each run of consecutive pairs of one order above 1 in one sweep.
+  for (int s = 0; s < n;) {
+    const int order = row.order[s];
+    int e = s + 1;
+    while (e < n && row.order[e] == order) ++e;
+    if (order > 1)
+      far_run_sum(a.points[order - 1], run_points_[order - 1], j0 + s, j0 + e, row.value.data() + s);
+    s = e;
+  }
+  return evals;
 }
 
 }  // namespace vfs

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "io/scene.h"
+#include "solver/far_kernel.h"
 #include "solver/pair_integrator.h"
 #include "solver/patches.h"
 #include "solver/point_set.h"
@@ -31,6 +32,16 @@ enum class SurfaceFacing { per_pair, all, none };
 class FarField {
  public:
   static constexpr int kMaxOrder = 4;  // n⁴ = 256 evaluations at most
+  // Curved maps: the rule's order n ≤ kMaxOrder is checked against n + 2.
+  static constexpr int kMaxNestedOrder = kMaxOrder + 2;
+
+  // The far pairs of one row against a run of patches, and per-thread
+  // scratch (reused: no allocation per row once grown).
+  struct Row {
+    std::vector<int8_t> order;  // per j − j0: the Gauss order used, 0 = not a far pair
+    std::vector<double> value, error;
+    std::vector<double> one;
+  };
 
   // `row_tolerance`: what the far pairs of one row may add up to in Σ_j F_ij.
   FarField(const Scene& scene, const PatchLayout& layout, double row_tolerance);
@@ -42,7 +53,19 @@ class FarField {
   // Integrates (i, j) if the rule certifies an order ≤ kMaxOrder for it with
   // the pair wholly facing (`known_all`: the surfaces say so; else it is
   // classified here). Returns false, leaving `out` alone, otherwise.
+  // A pair with a curved map (disk, sphere, cylinder, cone patches: the
+  // map's own variation enters the integrand, which the rule from d/h does
+  // not bound) must also pass the nested check the adaptive integrator
+  // uses: orders n and n + 2 within the budget of each other.
   bool try_pair(int i, int j, double budget, bool known_all, PairEstimate& out) const;
+
+  // Every pair (i, j), j in [j0, j1), of patches on two surfaces that face
+  // each other wholly (facing() == all), by the same rule as try_pair with
+  // budget min(share · min(A_i, A_j), row cap), but batched: the one-point
+  // values of the whole run in one vector sweep, then the pairs grouped by
+  // order and each run of one order in one sweep (far_kernel.h). Fills `row` (order 0:
+  // not far, integrate it otherwise); returns the kernel evaluations.
+  int64_t sweep(int i, int j0, int j1, double share, Row& row) const;
 
  private:
   struct PatchData {
@@ -56,10 +79,12 @@ class FarField {
     double radius = 0;
     double h = 0;        // longest physical side
     double area = 0;     // estimate, as the integrator's magnitude uses
-    std::array<PointSet, kMaxOrder> points;  // Gauss order 1..kMaxOrder
+    // Gauss orders 1..kMaxOrder; curved maps also up to kMaxNestedOrder.
+    std::array<PointSet, kMaxNestedOrder> points;
   };
   const PatchLayout& layout_;
   std::vector<PatchData> patch_;
+  std::array<PatchPoints, kMaxOrder> run_points_;  // every patch, orders 1..kMaxOrder
   std::vector<SurfaceFacing> facing_;
   double row_budget_scale_ = 0;  // row_tolerance / total area
   size_t surfaces_ = 0;

@@ -1,0 +1,72 @@
+#include "solver/far_kernel.h"
+
+#include <numbers>
+
+namespace vfs {
+
+PatchPoints::PatchPoints(int q, int count) : q_(q), stride_(count + kLanes) {
+  const size_t n = size_t(q) * stride_;
+  data_.assign(6 * n, 0.0);
+  double* d = data_.data();
+  x = d, y = d + n, z = d + 2 * n, nx = d + 3 * n, ny = d + 4 * n, nz = d + 5 * n;
+  // Padding lanes: a point far away with a zero normal (its cosine is 0).
+  for (size_t k = 0; k < size_t(q); ++k)
+    for (size_t p = size_t(count); p < size_t(stride_); ++p) {
+      const size_t at = k * stride_ + p;
+      d[at] = d[n + at] = d[2 * n + at] = 1e3;
+    }
+}
+
+void PatchPoints::set(int p, const PointSet& s) {
+  const size_t n = size_t(q_) * stride_;
+  double* d = data_.data();
+  for (int k = 0; k < q_; ++k) {
+    const size_t at = size_t(k) * stride_ + p;
+    d[at] = s.x[k], d[n + at] = s.y[k], d[2 * n + at] = s.z[k];
+    d[3 * n + at] = s.nx[k], d[4 * n + at] = s.ny[k], d[5 * n + at] = s.nz[k];
+  }
+}
+
+// Built for AVX-512, AVX2 and baseline x86-64, chosen at load time; the same
+// machine always runs the same clone (thread-count independence holds).
+[[gnu::target_clones("avx512f", "avx2", "default")]]
+void far_run_sum(const PointSet& a, const PatchPoints& b, int p0, int p1, double* out) {
+  constexpr int L = PatchPoints::kLanes;
+  const int m = a.size(), q = b.q(), stride = b.stride();
+  const double* __restrict ax = a.x.data();
+  const double* __restrict ay = a.y.data();
+  const double* __restrict az = a.z.data();
+  const double* __restrict anx = a.nx.data();
+  const double* __restrict any = a.ny.data();
+  const double* __restrict anz = a.nz.data();
+  for (int c0 = p0; c0 < p1; c0 += L) {
+    // One vector of partial sums per chunk of patches, kept in registers
+    // over all m × q point pairs.
+    double acc[L] = {};
+    for (int k = 0; k < q; ++k) {
+      const size_t at = size_t(k) * stride + c0;
+      const double* __restrict bx = b.x + at;
+      const double* __restrict by = b.y + at;
+      const double* __restrict bz = b.z + at;
+      const double* __restrict bnx = b.nx + at;
+      const double* __restrict bny = b.ny + at;
+      const double* __restrict bnz = b.nz + at;
+      for (int i = 0; i < m; ++i) {
+        const double px = ax[i], py = ay[i], pz = az[i];
+        const double mx = anx[i], my = any[i], mz = anz[i];
+#pragma omp simd
+        for (int l = 0; l < L; ++l) {
+          const double rx = bx[l] - px, ry = by[l] - py, rz = bz[l] - pz;
+          const double r2 = rx * rx + ry * ry + rz * rz;
+          const double ci = mx * rx + my * ry + mz * rz;
+          const double cj = -(bnx[l] * rx + bny[l] * ry + bnz[l] * rz);
+          acc[l] += ci * cj / (r2 * r2);
+        }
+      }
+    }
+    const int n = p1 - c0 < L ? p1 - c0 : L;
+    for (int l = 0; l < n; ++l) out[c0 - p0 + l] = acc[l] * std::numbers::inv_pi;
+  }
+}
+
+}  // namespace vfs
