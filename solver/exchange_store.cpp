@@ -5,18 +5,25 @@
 
 namespace vfs {
 
+// Neither array is initialised here: the sink writes every entry of the
+// upper triangle (zeros included) and the mirror every one below, so each
+// page is first touched by the thread that computes its row, in parallel,
+// rather than all of them by one zeroing pass up front.
 DenseExchange::DenseExchange(int64_t n)
-    : n_(n), S_(RowMatrix::Zero(n, n)),
-      err_(std::make_shared<std::vector<float>>(size_t(n * (n + 1) / 2), 0.0f)) {}
+    : n_(n), S_(n, n), err_(new float[size_t(n * (n + 1) / 2)]) {}
 
 UpperRowSink DenseExchange::sink() {
   return [this](int64_t i, std::span<const UpperEntry> upper) {
-    float* e = err_->data() + index(i, i);
+    float* e = err_.get() + index(i, i);
     double* row = S_.data() + i * n_;
+    int64_t j = i;
     for (const UpperEntry& u : upper) {
-      row[u.j] = u.exchange;
-      e[u.j - i] = float(u.error);
+      for (; j < u.j; ++j) row[j] = 0.0, e[j - i] = 0.0f;
+      row[j] = u.exchange;
+      e[j - i] = float(u.error);
+      ++j;
     }
+    for (; j < n_; ++j) row[j] = 0.0, e[j - i] = 0.0f;
   };
 }
 
@@ -41,7 +48,7 @@ std::vector<double> DenseExchange::error_row_sums() const {
 }
 
 void DenseExchange::add_error(int64_t i, int64_t j, double e) {
-  float& x = (*err_)[index(i, j)];
+  float& x = err_[index(i, j)];
   x = float(double(x) + e);
 }
 
@@ -50,7 +57,7 @@ RowSource DenseExchange::error_view_factors(const std::vector<double>& area) con
   src.rows = src.cols = n_;
   const int64_t n = n_;
   src.fill = [err = err_, area, n](int64_t i, double* out) {
-    const auto at = [&](int64_t a, int64_t b) { return (*err)[a * n - a * (a - 1) / 2 + (b - a)]; };
+    const auto at = [&](int64_t a, int64_t b) { return err[a * n - a * (a - 1) / 2 + (b - a)]; };
     for (int64_t j = 0; j < n; ++j) out[j] = double(j >= i ? at(i, j) : at(j, i)) / area[i];
   };
   return src;

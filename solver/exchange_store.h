@@ -38,7 +38,7 @@ class DenseExchange {
   int64_t index(int64_t i, int64_t j) const { return i * n_ - i * (i - 1) / 2 + (j - i); }
   int64_t n_;
   RowMatrix S_;
-  std::shared_ptr<std::vector<float>> err_;  // packed upper triangle, row by row
+  std::shared_ptr<float[]> err_;  // packed upper triangle, row by row
 };
 
 class SparseExchange {
@@ -65,9 +65,8 @@ class SparseExchange {
 
 template <class Fn>
 void DenseExchange::for_each_upper_error(Fn&& f) const {
-  const std::vector<float>& e = *err_;
   for (int64_t i = 0; i < n_; ++i) {
-    const float* row = e.data() + index(i, i);
+    const float* row = err_.get() + index(i, i);
     for (int64_t j = i; j < n_; ++j)
       if (row[j - i] != 0.0f) f(i, j, double(row[j - i]));
   }
