@@ -24,11 +24,8 @@ bool nothing_can_block(const Scene& scene) {
     if (!surface_sees_itself(s) || (convex_solid && s.pieces.size() == 1)) return true;
   }
   if (scene.surfaces.size() == 2 && !blockers && !self_views) return true;
-  for (const Surface& s : scene.surfaces)
-    for (const auto& piece : s.pieces)
-      if (!piece->planar()) return false;
   // Whole pieces rather than patches: as conclusive (a piece lies in one
-  // plane) and far fewer.
+  // plane, or on one convex body) and far fewer.
   struct Piece { int surface; Region region; };
   std::vector<Piece> pieces;
   for (size_t k = 0; k < scene.surfaces.size(); ++k)
@@ -36,16 +33,14 @@ bool nothing_can_block(const Scene& scene) {
       const Shape& shape = *scene.surfaces[k].pieces[p];
       pieces.push_back({int(k), make_region(shape, scene.surfaces[k].normal_sign(int(p)), shape.domain())});
     }
+  // Every surface on or in front of every tangent plane of every other one
+  // (planar faces, or the inside of a cylinder, cone or sphere holding the
+  // rest — front_sees_whole is certain): all of them lie on the boundary of
+  // one convex body, and a segment between two points that face each other
+  // runs through its interior, where no surface is.
   for (const Piece& pa : pieces)
-    for (const Piece& pb : pieces) {
-      if (pa.surface == pb.surface) continue;
-      const Region& a = pa.region;
-      const Region& b = pb.region;
-      const Vec3 n = a.cone.axis.normalized();
-      const double eps = 1e-9 * (a.radius + b.radius + (a.center - b.center).norm());
-      for (int k = 0; k < b.hull_size; ++k)
-        if (n.dot(b.hull[k] - a.anchor) < -eps) return false;
-    }
+    for (const Piece& pb : pieces)
+      if (pa.surface != pb.surface && !front_sees_whole(pa.region, pb.region)) return false;
   // Blockers would have to be planar and outside too, and then block nothing.
   return true;
 }
