@@ -99,6 +99,8 @@ void print_common(const std::string& scene, const ViewFactorResult& r, double wa
              dense_mib, peak_mib() / dense_mib);
   fmt::print("  estimated max error {:.3g}, max closure residual {:.3g}, max reciprocity {:.3g}\n",
              r.max_error_estimate, r.max_closure_error, r.max_reciprocity_error);
+  fmt::print("  raw max closure residual {:.3g}, closure scaling iterations {}\n",
+             r.raw_max_closure_error, r.closure_iterations);
 }
 
 template <class F>
