@@ -31,6 +31,7 @@
 
 #include "io/available_memory.h"
 #include "io/hdf5_crash_guard.h"
+#include "io/hdf5_handle.h"
 #include "io/interrupt_safe_file.h"
 #include "io/non_finite.h"
 #include "io/scene.h"
@@ -49,69 +50,14 @@ constexpr unsigned kDeflateLevel = 1;
 constexpr hsize_t kCompressUpTo = hsize_t(1) << 24;  // 16 Mi values = 128 MiB
 
 // ---------------------------------------------------------------------------
-// Small RAII helpers.
+// Small RAII helpers (io/hdf5_handle.h).
 
-// Owns one hid_t and closes it with the matching H5?close.
-class Handle {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Handle() = default;
-  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  ~Handle() { close(); }
-  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
-  Handle& operator=(Handle&& o) noexcept {
-    if (this != &o) {
-      close();
-      id_ = o.id_;
-      closer_ = o.closer_;
-      o.id_ = -1;
-    }
-    return *this;
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-  // Closes now; returns the close status (0 when nothing was open).
-  herr_t close() {
-    herr_t rc = 0;
-    if (id_ >= 0 && closer_) rc = closer_(id_);
-    id_ = -1;
-    return rc;
-  }
-
- private:
-  hid_t id_ = -1;
-  Closer closer_ = nullptr;
-};
-
-// Turns HDF5's automatic error printing off for its lifetime.
-class QuietHdf5 {
- public:
-  QuietHdf5() {
-    if (H5Eget_auto2(H5E_DEFAULT, &func_, &data_) < 0) func_ = nullptr;
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietHdf5(const QuietHdf5&) = delete;
-  QuietHdf5& operator=(const QuietHdf5&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
+using hdf5::Handle;
 
 // The most specific message on HDF5's error stack (then cleared), shortened
 // to the system's error text when HDF5 reports one; "" when the stack is empty.
 std::string hdf5_error_text() {
-  std::string innermost;
-  auto walk = [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
-    if (n == 0 && e && e->desc) *static_cast<std::string*>(out) = e->desc;
-    return 0;
-  };
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, walk, &innermost);
-  H5Eclear2(H5E_DEFAULT);
+  const std::string innermost = hdf5::error_text();
   const std::string key = "error message = '";
   if (auto p = innermost.find(key); p != std::string::npos) {
     auto q = innermost.find('\'', p + key.size());
@@ -999,7 +945,7 @@ ViewFactorResult read_file(const std::string& path) {
 void write_result(const std::string& path, const ViewFactorResult& r) {
   validate_for_write(path, r);  // before anything touches the disk
 
-  QuietHdf5 quiet;
+  hdf5::Quiet quiet;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::error_code ec;
@@ -1033,7 +979,7 @@ void write_result(const std::string& path, const ViewFactorResult& r) {
 
 ViewFactorResult read_result(const std::string& path) {
   Hdf5CrashGuard guard(path);  // libhdf5 bugs on hostile files: exit 2, not a crash
-  QuietHdf5 quiet;
+  hdf5::Quiet quiet;
   try {
     return read_file(path);
   } catch (const std::bad_alloc&) {
