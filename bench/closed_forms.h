@@ -62,4 +62,32 @@ inline real perpendicular_exchange(real x1, real x2, real y1, real y2, real e1, 
   return s;
 }
 
+// The exact F_ij between two axis-aligned square patches of side h on the
+// faces of a box (parallel faces or perpendicular ones meeting along an
+// edge), from their centroids and unit normals: the benchmarks' and tests'
+// reference for the cube.
+inline double cube_patch_factor(const double ci[3], const double ni[3], const double cj[3],
+                                const double nj[3], double h) {
+  auto axis_of = [](const double* n) {
+    int a = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::abs(n[c]) > std::abs(n[a])) a = c;
+    return a;
+  };
+  const int ai = axis_of(ni), aj = axis_of(nj);
+  const real hh = 0.5L * h, A = real(h) * h;
+  auto c = [&](const double* p, int axis) { return real(p[axis]); };
+  if (ai == aj) {  // parallel faces
+    const int p = (ai + 1) % 3, q = (ai + 2) % 3;
+    return double(parallel_exchange(c(ci, p) - hh, c(ci, p) + hh, c(ci, q) - hh, c(ci, q) + hh,
+                                    c(cj, p) - hh, c(cj, p) + hh, c(cj, q) - hh, c(cj, q) + hh,
+                                    std::abs(c(ci, ai) - c(cj, ai))) / A);
+  }
+  // Perpendicular: common axis t; distances from the line where the planes meet.
+  const int t = 3 - ai - aj;
+  const real x = std::abs(c(ci, aj) - c(cj, aj)), z = std::abs(c(cj, ai) - c(ci, ai));
+  return double(perpendicular_exchange(x - hh, x + hh, c(ci, t) - hh, c(ci, t) + hh, c(cj, t) - hh,
+                                       c(cj, t) + hh, z - hh, z + hh) / A);
+}
+
 }  // namespace bench

@@ -57,32 +57,10 @@ std::string cube_scene(int n, double tol) {
   return s;
 }
 
-// The exact F_ij of two axis-aligned square patches of the unit cube, from
-// their centroids, normals and side h.
+// The exact F_ij of two square patches of the unit cube (bench/closed_forms.h).
 double exact_cube_factor(const ViewFactorResult& r, int i, int j, double h) {
-  auto axis_of = [&](int k) {
-    int a = 0;
-    for (int c = 1; c < 3; ++c)
-      if (std::abs(r.patch_normal(k, c)) > std::abs(r.patch_normal(k, a))) a = c;
-    return a;
-  };
-  const int ai = axis_of(i), aj = axis_of(j);
-  const bench::real hh = 0.5L * h;
-  auto c = [&](int k, int axis) { return bench::real(r.patch_centroid(k, axis)); };
-  if (ai == aj) {  // opposite faces, gap 1
-    const int p = (ai + 1) % 3, q = (ai + 2) % 3;
-    return double(bench::parallel_exchange(c(i, p) - hh, c(i, p) + hh, c(i, q) - hh, c(i, q) + hh,
-                                           c(j, p) - hh, c(j, p) + hh, c(j, q) - hh, c(j, q) + hh,
-                                           std::abs(c(i, ai) - c(j, ai))) /
-                  (bench::real(h) * h));
-  }
-  // Perpendicular: common axis t; distances from the line where the planes meet.
-  const int t = 3 - ai - aj;
-  const bench::real plane_i = c(i, ai), plane_j = c(j, aj);
-  const bench::real x = std::abs(c(i, aj) - plane_j), z = std::abs(c(j, ai) - plane_i);
-  return double(bench::perpendicular_exchange(x - hh, x + hh, c(i, t) - hh, c(i, t) + hh,
-                                              c(j, t) - hh, c(j, t) + hh, z - hh, z + hh) /
-                (bench::real(h) * h));
+  return bench::cube_patch_factor(&r.patch_centroid(i, 0), &r.patch_normal(i, 0), &r.patch_centroid(j, 0),
+                                  &r.patch_normal(j, 0), h);
 }
 
 void print_common(const std::string& scene, const ViewFactorResult& r, double wall, double cpu,

@@ -36,25 +36,8 @@ std::string box(int n, bool outward) {
 
 // Exact F_ij between square patches (side h) of the unit cube's faces.
 double exact(const ViewFactorResult& r, int i, int j, double h) {
-  auto axis = [&](int k) {
-    int a = 0;
-    for (int c = 1; c < 3; ++c)
-      if (std::abs(r.patch_normal(k, c)) > std::abs(r.patch_normal(k, a))) a = c;
-    return a;
-  };
-  const int ai = axis(i), aj = axis(j);
-  const bench::real hh = 0.5L * h, A = bench::real(h) * h;
-  auto c = [&](int k, int a) { return bench::real(r.patch_centroid(k, a)); };
-  if (ai == aj) {
-    const int p = (ai + 1) % 3, q = (ai + 2) % 3;
-    return double(bench::parallel_exchange(c(i, p) - hh, c(i, p) + hh, c(i, q) - hh, c(i, q) + hh,
-                                           c(j, p) - hh, c(j, p) + hh, c(j, q) - hh, c(j, q) + hh,
-                                           std::abs(c(i, ai) - c(j, ai))) / A);
-  }
-  const int t = 3 - ai - aj;
-  const bench::real x = std::abs(c(i, aj) - c(j, aj)), z = std::abs(c(j, ai) - c(i, ai));
-  return double(bench::perpendicular_exchange(x - hh, x + hh, c(i, t) - hh, c(i, t) + hh, c(j, t) - hh,
-                                              c(j, t) + hh, z - hh, z + hh) / A);
+  return bench::cube_patch_factor(&r.patch_centroid(i, 0), &r.patch_normal(i, 0), &r.patch_centroid(j, 0),
+                                  &r.patch_normal(j, 0), h);
 }
 
 TEST(FarField, EveryCubePatchFactorWithinTolerance) {
