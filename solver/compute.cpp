@@ -109,6 +109,33 @@ void drop_small(Store& store, const std::vector<double>& area, double threshold,
 }
 
 // Surface factors: area-weighted over the emitting surface's patches.
+// Dense: Σ_j over each receiving surface's (contiguous) patch range, rows of
+// one emitting surface per thread, each out(k, ·) summed in row order.
+void add_surface_rows(const RowMatrix& F, const PatchLayout& layout, const std::vector<double>& area,
+                      RowMatrix& out) {
+  const int S = int(out.rows());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < S; ++k)
+    for (int64_t i = layout.first_patch[k]; i < layout.first_patch[k] + layout.patch_count[k]; ++i) {
+      const double* row = F.data() + i * F.cols();
+      for (int t = 0; t < S; ++t) {
+        double s = 0.0;
+        for (int64_t j = layout.first_patch[t]; j < layout.first_patch[t] + layout.patch_count[t]; ++j)
+          s += row[j];
+        out(k, t) += area[i] * s;
+      }
+    }
+}
+void add_surface_rows(const SparseRowMatrix& F, const PatchLayout& layout,
+                      const std::vector<double>& area, RowMatrix& out) {
+  for (int64_t i = 0; i < F.rows(); ++i) {
+    const int si = layout.patches[i].surface;
+    for_each_in_row(F, i, [&](int64_t j, double f) {
+      if (f != 0.0) out(si, layout.patches[j].surface) += area[i] * f;
+    });
+  }
+}
+
 template <class M>
 RowMatrix surface_factors(const M& F, const PatchLayout& layout, const std::vector<double>& area,
                           int S) {
@@ -116,12 +143,7 @@ RowMatrix surface_factors(const M& F, const PatchLayout& layout, const std::vect
   std::vector<double> surface_patch_area(S, 0.0);
   const int64_t n = F.rows();
   for (int64_t i = 0; i < n; ++i) surface_patch_area[layout.patches[i].surface] += area[i];
-  for (int64_t i = 0; i < n; ++i) {
-    const int si = layout.patches[i].surface;
-    for_each_in_row(F, i, [&](int64_t j, double f) {
-      if (f != 0.0) out(si, layout.patches[j].surface) += area[i] * f;
-    });
-  }
+  add_surface_rows(F, layout, area, out);
   for (int k = 0; k < S; ++k)
     if (surface_patch_area[k] > 0) out.row(k) /= surface_patch_area[k];
   return out;
@@ -137,7 +159,20 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   auto& S = store.exchange();
 
   // Raw row sums and their error estimates, from S without forming F.
-  std::vector<double> row = row_sums(S), err_row = store.error_row_sums();
+  std::vector<double> row = row_sums(S);
+  // One pass over the estimates: their row sums, the worst one, and the
+  // surface pairs with an entry above its budget (before dropping adds to them).
+  std::vector<double> err_row(n, 0.0);
+  std::set<std::pair<int, int>> hard_pairs;
+  double max_error = 0.0;
+  store.for_each_upper_error([&](int64_t i, int64_t j, double e) {
+    err_row[i] += e;
+    if (j != i) err_row[j] += e;
+    const double a = std::min(area[i], area[j]);
+    max_error = std::max(max_error, e / a);
+    if (s.order == 0 && e > 0.25 * s.tolerance * a)
+      hard_pairs.insert({layout.patches[i].surface, layout.patches[j].surface});
+  });
   int worst_raw = -1;
   double raw_max = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -155,14 +190,6 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   rep.obstruction_computed = options.solver.obstruction == Obstruction::on ||
                              (options.solver.obstruction == Obstruction::automatic && rep.obstruction_possible);
 
-  // Hard surface pairs and the worst estimate, before dropping adds to them.
-  std::set<std::pair<int, int>> hard_pairs;
-  double max_error = 0.0;
-  store.for_each_upper_error([&](int64_t i, int64_t j, double e) {
-    max_error = std::max({max_error, e / area[i], e / area[j]});
-    if (s.order == 0 && e > 0.25 * s.tolerance * std::min(area[i], area[j]))
-      hard_pairs.insert({layout.patches[i].surface, layout.patches[j].surface});
-  });
   for (auto [x, y] : hard_pairs)
     rep.hard_surface_pairs.push_back(scene.surfaces[x].name + " — " + scene.surfaces[y].name);
 

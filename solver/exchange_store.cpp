@@ -38,15 +38,6 @@ void DenseExchange::finish_assembly() {
         for (int64_t j = j0; j < std::min(i, j0 + kTile); ++j) S[i * n_ + j] = S[j * n_ + i];
 }
 
-std::vector<double> DenseExchange::error_row_sums() const {
-  std::vector<double> sum(n_, 0.0);
-  for_each_upper_error([&](int64_t i, int64_t j, double e) {
-    sum[i] += e;
-    if (j != i) sum[j] += e;
-  });
-  return sum;
-}
-
 void DenseExchange::add_error(int64_t i, int64_t j, double e) {
   float& x = err_[index(i, j)];
   x = float(double(x) + e);
@@ -106,13 +97,6 @@ void SparseExchange::finish_assembly() {
   }
   std::copy(col, col + nnz, E_.innerIndexPtr());
   rows_.clear();
-}
-
-std::vector<double> SparseExchange::error_row_sums() const {
-  std::vector<double> sum(E_.rows(), 0.0);
-  for (int64_t i = 0; i < E_.rows(); ++i)
-    for (SparseRowMatrix::InnerIterator it(E_, i); it; ++it) sum[i] += it.value();
-  return sum;
 }
 
 void SparseExchange::add_error(int64_t i, int64_t j, double e) {

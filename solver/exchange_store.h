@@ -23,8 +23,6 @@ class DenseExchange {
   UpperRowSink sink();  // writes the upper triangle only (contiguous rows)
   void finish_assembly();  // mirrors it into the lower triangle, in tiles
   Matrix& exchange() { return S_; }
-  // Σ_j err(S_ij) of row i.
-  std::vector<double> error_row_sums() const;
   // f(i, j, err S_ij) for every i <= j with a non-zero estimate.
   template <class Fn> void for_each_upper_error(Fn&& f) const;
   void add_error(int64_t i, int64_t j, double e);  // i <= j
@@ -49,7 +47,6 @@ class SparseExchange {
   // Mirrors the upper rows into full symmetric CSR (S and its estimates).
   void finish_assembly();
   Matrix& exchange() { return S_; }
-  std::vector<double> error_row_sums() const;
   template <class Fn> void for_each_upper_error(Fn&& f) const;
   void add_error(int64_t i, int64_t j, double e);
   SparseRowMatrix error_view_factors(const std::vector<double>& area) const;
