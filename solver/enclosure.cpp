@@ -72,26 +72,95 @@ Eigen::VectorXd times(const M& S, const Eigen::VectorXd& d) {
   return out;
 }
 
-// Symmetric Sinkhorn–Knopp: d_i ← √(d_i A_i / (S d)_i), which converges for a
-// symmetric non-negative matrix with total support; then S ← D S D.
+constexpr double kClosureTarget = 1e-14;  // every |d_i (S d)_i / A_i − 1| below this
+
+// The worst row of d_i (S d)_i against A_i, over rows that see something.
+double worst_row(const Eigen::VectorXd& d, const Eigen::VectorXd& Sd, const std::vector<double>& area) {
+  double worst = 0.0;
+  for (int64_t i = 0; i < d.size(); ++i)
+    if (Sd[i] > 0) worst = std::max(worst, std::abs(d[i] * Sd[i] / area[i] - 1.0));
+  return worst;
+}
+
+// Newton's method on g_i(d) = d_i (S d)_i − A_i. Its Jacobian diag(S d) +
+// diag(d) S is symmetric after dividing row i by d_i, and positive
+// semi-definite (S ≥ 0): each step solves (diag(Sd/d) + S) δ = −g/d by
+// conjugate gradients with the diagonal as preconditioner. Sinkhorn's
+// iteration below halves the error per pass over S (the matrix's small
+// eigenvalues); here a nearly closed S (raw rows within ~1e-8) needs one
+// step of a few CG passes. Rows that see nothing stay out. Every product
+// sums rows in order, every dot product in index order: deterministic.
+// Returns false (d unusable) when it does not converge; `passes` counts the
+// products with S.
+template <class M>
+bool newton(const M& S, const std::vector<double>& area, Eigen::VectorXd& d, int& passes) {
+  const int64_t n = S.rows();
+  Eigen::VectorXd diag_S(n);
+  for (int64_t i = 0; i < n; ++i) diag_S[i] = S.coeff(i, i);
+  for (int step = 0; step < 8; ++step) {
+    const Eigen::VectorXd Sd = times(S, d);
+    ++passes;
+    if (worst_row(d, Sd, area) < kClosureTarget) return true;
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(n), shift(n), pre(n);
+    for (int64_t i = 0; i < n; ++i) {
+      const bool on = Sd[i] > 0;
+      shift[i] = on ? Sd[i] / d[i] : 0.0;
+      pre[i] = on ? shift[i] + diag_S[i] : 1.0;
+      if (on) b[i] = (area[i] - d[i] * Sd[i]) / d[i];
+    }
+    // CG from x = 0 until the residual is far below what the target needs.
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), r = b, z(n), p(n);
+    for (int64_t i = 0; i < n; ++i) z[i] = r[i] / pre[i];
+    p = z;
+    double rz = r.dot(z);
+    const double stop = 0.05 * kClosureTarget;
+    for (int k = 0; k < 200; ++k) {
+      double worst = 0.0;
+      for (int64_t i = 0; i < n; ++i)
+        if (Sd[i] > 0) worst = std::max(worst, std::abs(r[i]) * d[i] / area[i]);
+      if (worst < stop || rz <= 0) break;
+      Eigen::VectorXd q = times(S, p);
+      ++passes;
+      for (int64_t i = 0; i < n; ++i) q[i] = Sd[i] > 0 ? q[i] + shift[i] * p[i] : 0.0;
+      const double pq = p.dot(q);
+      if (!(pq > 0)) break;
+      const double alpha = rz / pq;
+      x += alpha * p;
+      r -= alpha * q;
+      for (int64_t i = 0; i < n; ++i) z[i] = Sd[i] > 0 ? r[i] / pre[i] : 0.0;
+      const double rz_next = r.dot(z);
+      p = z + (rz_next / rz) * p;
+      rz = rz_next;
+    }
+    d += x;
+    if (!(d.minCoeff() > 0)) return false;
+  }
+  return false;
+}
+
+// Finds d with d_i (S d)_i = A_i — Newton (above), or if it fails symmetric
+// Sinkhorn–Knopp, d_i ← √(d_i A_i / (S d)_i), which converges for a
+// symmetric non-negative matrix with total support — then S ← D S D.
 template <class M>
 ClosureScaling sinkhorn(M& S, const std::vector<double>& area) {
   const int64_t n = S.rows();
   Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
   ClosureScaling out;
-  for (out.iterations = 0; out.iterations < 100000; ++out.iterations) {
-    const Eigen::VectorXd Sd = times(S, d);
-    double worst = 0.0;
-    for (int64_t i = 0; i < n; ++i) {
-      if (Sd[i] <= 0) continue;  // a patch that sees nothing: cannot be closed
-      worst = std::max(worst, std::abs(d[i] * Sd[i] / area[i] - 1.0));
+  int passes = 0;
+  if (newton(S, area, d, passes)) {
+    out.converged = true;
+    out.iterations = passes - 1;  // products with S after the first check
+  } else {
+    d = Eigen::VectorXd::Ones(n);
+    for (; out.iterations < 100000; ++out.iterations) {
+      const Eigen::VectorXd Sd = times(S, d);
+      if (worst_row(d, Sd, area) < kClosureTarget) {
+        out.converged = true;
+        break;
+      }
+      for (int64_t i = 0; i < n; ++i)
+        if (Sd[i] > 0) d[i] = std::sqrt(d[i] * area[i] / Sd[i]);
     }
-    if (worst < 1e-14) {
-      out.converged = true;
-      break;
-    }
-    for (int64_t i = 0; i < n; ++i)
-      if (Sd[i] > 0) d[i] = std::sqrt(d[i] * area[i] / Sd[i]);
   }
   for (int64_t i = 0; i < n; ++i)
     update_row(S, i, [&](int64_t j, double v) {
