@@ -15,8 +15,11 @@ RowMatrix view_factors_from_exchange(const RowMatrix& S, const std::vector<doubl
 
 namespace {
 
+// Row-wise passes over S run rows over threads; each row is done in order
+// by one thread, so the results do not depend on the thread count.
 template <class M>
 void to_view_factors(M& S, const std::vector<double>& area) {
+#pragma omp parallel for schedule(static)
   for (int64_t i = 0; i < S.rows(); ++i) {
     const double inv = 1.0 / area[i];
     update_row(S, i, [inv](int64_t, double v) { return v * inv; });
@@ -26,6 +29,7 @@ void to_view_factors(M& S, const std::vector<double>& area) {
 template <class M>
 std::vector<double> sums(const M& m) {
   std::vector<double> out(m.rows(), 0.0);
+#pragma omp parallel for schedule(static)
   for (int64_t i = 0; i < m.rows(); ++i) {
     double s = 0.0;
     for_each_in_row(m, i, [&](int64_t, double v) { s += v; });
@@ -162,13 +166,17 @@ ClosureScaling sinkhorn(M& S, const std::vector<double>& area) {
         if (Sd[i] > 0) d[i] = std::sqrt(d[i] * area[i] / Sd[i]);
     }
   }
+  // The largest change is a max: the same whatever thread saw which row.
+  double change = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : change)
   for (int64_t i = 0; i < n; ++i)
     update_row(S, i, [&](int64_t j, double v) {
       if (v == 0) return v;
       const double f = d[i] * d[j];
-      out.max_relative_change = std::max(out.max_relative_change, std::abs(f - 1.0));
+      change = std::max(change, std::abs(f - 1.0));
       return v * f;
     });
+  out.max_relative_change = change;
   return out;
 }
 
