@@ -23,8 +23,6 @@ class DenseExchange {
   UpperRowSink sink();  // writes the upper triangle only (contiguous rows)
   void finish_assembly();  // mirrors it into the lower triangle, in tiles
   Matrix& exchange() { return S_; }
-  // Σ_j err(S_ij) of row i.
-  std::vector<double> error_row_sums() const;
   // f(i, j, err S_ij) for every i <= j with a non-zero estimate.
   template <class Fn> void for_each_upper_error(Fn&& f) const;
   void add_error(int64_t i, int64_t j, double e);  // i <= j
@@ -38,7 +36,7 @@ class DenseExchange {
   int64_t index(int64_t i, int64_t j) const { return i * n_ - i * (i - 1) / 2 + (j - i); }
   int64_t n_;
   RowMatrix S_;
-  std::shared_ptr<std::vector<float>> err_;  // packed upper triangle, row by row
+  std::shared_ptr<float[]> err_;  // packed upper triangle, row by row
 };
 
 class SparseExchange {
@@ -49,7 +47,6 @@ class SparseExchange {
   // Mirrors the upper rows into full symmetric CSR (S and its estimates).
   void finish_assembly();
   Matrix& exchange() { return S_; }
-  std::vector<double> error_row_sums() const;
   template <class Fn> void for_each_upper_error(Fn&& f) const;
   void add_error(int64_t i, int64_t j, double e);
   SparseRowMatrix error_view_factors(const std::vector<double>& area) const;
@@ -65,9 +62,8 @@ class SparseExchange {
 
 template <class Fn>
 void DenseExchange::for_each_upper_error(Fn&& f) const {
-  const std::vector<float>& e = *err_;
   for (int64_t i = 0; i < n_; ++i) {
-    const float* row = e.data() + index(i, i);
+    const float* row = err_.get() + index(i, i);
     for (int64_t j = i; j < n_; ++j)
       if (row[j - i] != 0.0f) f(i, j, double(row[j - i]));
   }
