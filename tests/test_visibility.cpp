@@ -32,6 +32,35 @@ TEST(Visibility, APlateOrASphereInsideCanBlock) {
       "ball.yaml")));
 }
 
+TEST(Visibility, ClosedCylinderIsOneConvexEnclosure) {
+  // The inside of a cylinder with both end disks (tilted axis): every piece
+  // lies in every other's front body, so no patch pair can be shadowed; a
+  // ball inside, or a disk facing out, breaks it.
+  const std::string closed = R"(
+surfaces:
+  - {name: wall, type: cylinder, center: [0, 0, 0], axis: [0.6, 0, 0.8], radius: 1, height: 2, flip: true, patches: [2, 2]}
+  - {name: bottom, type: disk, center: [0, 0, 0], normal: [0.6, 0, 0.8], radius: 1}
+  - {name: top, type: disk, center: [1.2, 0, 1.6], normal: [-0.6, 0, -0.8], radius: 1}
+)";
+  EXPECT_TRUE(nothing_can_block(parse_scene(closed, "closed.yaml")));
+  EXPECT_FALSE(nothing_can_block(parse_scene(
+      closed + "  - {name: ball, type: sphere, center: [0.6, 0, 0.8], radius: 0.3}\n", "ball.yaml")));
+  std::string open = closed;
+  open.replace(open.find("normal: [-0.6, 0, -0.8]"), 23, "normal: [0.6, 0, 0.8]");
+  EXPECT_FALSE(nothing_can_block(parse_scene(open, "outward.yaml")));
+  // The inside of a sphere with a plane cutting off a cap is one too; a
+  // small disk inside is not (it shadows the shell from itself).
+  const std::string cap = R"(
+surfaces:
+  - {name: shell, type: sphere, center: [0, 0, 0], radius: 1, theta: [60, 180], flip: true, patches: [2, 3]}
+  - {name: lid, type: disk, center: [0, 0, 0.5], normal: [0, 0, -1], radius: 0.8660254037844386}
+)";
+  EXPECT_TRUE(nothing_can_block(parse_scene(cap, "cap.yaml")));
+  EXPECT_FALSE(nothing_can_block(parse_scene(
+      cap + "  - {name: shelf, type: disk, center: [0, 0, -0.9], normal: [0, 0, 1], radius: 0.1}\n",
+      "shelf.yaml")));
+}
+
 TEST(Visibility, TwoSurfacesHaveNoThird) {
   EXPECT_TRUE(nothing_can_block(parse_scene(R"(
 surfaces:
