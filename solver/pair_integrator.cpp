@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "solver/contour_view.h"
+#include "solver/gauss_legendre.h"
 #include "solver/kernel.h"
 #include "solver/point_set.h"
 #include "solver/point_to_region.h"
@@ -173,29 +174,73 @@ void split_away_from(const Region& r, const Region& other, Region& c1, Region& c
 // with the outer cell part of it (self-view), or its part facing each point.
 enum class Inner { whole, self, facing_part, whole_sphere };
 
-// Outer Gauss over `outer`, the contour integral over `inner`.
+// How much of a tensor Gauss sum's unresolved part lies along u and along
+// v: the last two Legendre coefficients of the integrand along each
+// direction (on every line of nodes, weighted by the other direction's
+// weights). `g` holds the order × order terms (u fastest) with the Gauss
+// weights folded in, as sample_box makes them.
+struct Unresolved {
+  double u = 0, v = 0;
+};
+
+Unresolved unresolved_parts(const std::vector<double>& g, int order) {
+  const GaussRule& r = gauss_legendre(order);
+  // P_m(2x − 1) at the nodes for m = order − 2, order − 1 (recurrence).
+  std::vector<double> p1(order), p2(order);
+  for (int a = 0; a < order; ++a) {
+    const double t = 2 * r.x[a] - 1;
+    double pm = 1, p = t;  // P_0, P_1
+    for (int m = 1; m < order - 1; ++m) {
+      const double next = ((2 * m + 1) * t * p - m * pm) / (m + 1);
+      pm = p, p = next;
+    }
+    p2[a] = order >= 2 ? pm : 1, p1[a] = p;  // P_{order−2}, P_{order−1}
+  }
+  const double k1 = 2 * order - 1, k2 = 2 * order - 3;
+  Unresolved out;
+  for (int line = 0; line < order; ++line) {
+    double cu1 = 0, cu2 = 0, cv1 = 0, cv2 = 0;
+    for (int a = 0; a < order; ++a) {
+      // Term (a, line) along u and (line, a) along v, weights removed except
+      // the one of the direction being expanded.
+      const double fu = g[line * order + a] / r.w[line];
+      const double fv = g[a * order + line] / r.w[line];
+      cu1 += p1[a] * fu, cu2 += p2[a] * fu;
+      cv1 += p1[a] * fv, cv2 += p2[a] * fv;
+    }
+    out.u += r.w[line] * (k1 * std::abs(cu1) + k2 * std::abs(cu2));
+    out.v += r.w[line] * (k1 * std::abs(cv1) + k2 * std::abs(cv2));
+  }
+  return out;
+}
+
+// Outer Gauss over `outer`, the contour integral over `inner`; `parts`, if
+// given, gets where the sum is unresolved.
 double contour_pair(const Region& outer, const Region& inner, Inner kind, int order, double budget,
-                    int64_t& evals) {
+                    int64_t& evals, Unresolved* parts = nullptr) {
   PointSet pts;
   sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
   // Each point's inner value to a share of the budget, spread by weight.
   const double per_area = kContourInnerShare * budget / std::max(outer.area, 1e-300);
-  double sum = 0.0;
+  std::vector<double> terms(pts.size());
   for (int k = 0; k < pts.size(); ++k) {
     const Vec3 m(pts.nx[k], pts.ny[k], pts.nz[k]);
     const Vec3 p(pts.x[k], pts.y[k], pts.z[k]);
     switch (kind) {
       case Inner::facing_part:
-        sum += point_to_facing_part_contour(p, m, inner, per_area * m.norm(), evals);
+        terms[k] = point_to_facing_part_contour(p, m, inner, per_area * m.norm(), evals);
         break;
       case Inner::whole_sphere:
-        sum += point_to_whole_sphere(p, m, inner);
+        terms[k] = point_to_whole_sphere(p, m, inner);
         ++evals;
         break;
       default:
-        sum += point_to_region_contour(p, m, inner, kind == Inner::self, per_area * m.norm(), evals);
+        terms[k] = point_to_region_contour(p, m, inner, kind == Inner::self, per_area * m.norm(), evals);
     }
   }
+  if (parts) *parts = unresolved_parts(terms, order);
+  double sum = 0.0;
+  for (double t : terms) sum += t;
   return sum;
 }
 
@@ -213,14 +258,6 @@ void split_towards_edges(const Region& cell, const ParamBox& whole, Region& c1, 
   else x.v1 = y.v0 = 0.5 * (b.v0 + b.v1);
   c1 = make_region(*cell.shape, cell.sign, x);
   c2 = make_region(*cell.shape, cell.sign, y);
-}
-
-// For regions whose bounds cannot separate them (neighbours on one curved
-// surface): by sampled distances, the farther half first (it needs less of
-// the budget).
-void split_away_sampled(const Region& r, const Region& other, Region& c1, Region& c2) {
-  split_away(r, other, sampled_distance, c1, c2);
-  if (sampled_distance(c1, other) < sampled_distance(c2, other)) std::swap(c1, c2);
 }
 
 // Whether `r` comes so close to `other` that its cells should be graded
@@ -319,8 +356,9 @@ struct Recursion {
     // The rule is pessimistic for these smooth outer integrands: try its
     // order (capped) before splitting.
     PairEstimate e;
+    Unresolved parts;
     const double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations);
-    const double hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations);
+    const double hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts);
     work += kContourCost * e.evaluations;
     e.value = hi;
     e.error = std::abs(hi - lo) + kContourInnerShare * budget;
@@ -331,10 +369,24 @@ struct Recursion {
     }
     total.evaluations += e.evaluations;
     Region c1, c2;
-    // Apart: halve the longer side. Touching: grade towards the contact.
-    if (self) split_towards_edges(outer, inner.box, c1, c2);
-    else if (touches(outer, inner)) split_away_sampled(outer, inner, c1, c2);
-    else split_region(outer, c1, c2);
+    // A self-view: towards the box edges. Otherwise across the direction in
+    // which the sum is least resolved: towards a contact that direction is
+    // the one across it, and along a thin strip it is the long one. (Chosen
+    // by sampled distances, a strip 0.25 away from a cylinder's rim kept
+    // being thinned across its width while its error sat along its length,
+    // down to the depth limit: 2^10 uncertified leaves per pair.)
+    if (self) {
+      split_towards_edges(outer, inner.box, c1, c2);
+    } else {
+      ParamBox x = outer.box, y = outer.box;
+      if (parts.u >= parts.v) x.u1 = y.u0 = 0.5 * (x.u0 + x.u1);
+      else x.v1 = y.v0 = 0.5 * (x.v0 + x.v1);
+      c1 = make_region(*outer.shape, outer.sign, x);
+      c2 = make_region(*outer.shape, outer.sign, y);
+      // The farther half first: it needs less of the budget.
+      if (touches(outer, inner) && sampled_distance(c1, inner) < sampled_distance(c2, inner))
+        std::swap(c1, c2);
+    }
     // The first half gets half the budget, the second what the first left:
     // graded towards a contact, nearly all of it goes down to the contact.
     const double spent = run_contour(c1, inner, kind, 0.5 * budget, depth + 1);
