@@ -87,17 +87,35 @@ struct Plan {
   int inner_order = 8;            // of the cut-resolving inner integral
 };
 
-// How the front side of `a` faces `b`: side_facing, sharpened by the convex
+// front_sees_whole both ways for one pair, each computed at most once (the
+// plan and the contour dispatch both ask; it costs shape evaluations).
+class Sight {
+ public:
+  Sight(const Region& a, const Region& b) : a_(a), b_(b) {}
+  bool a_sees_b() { return get(ab_, a_, b_); }
+  bool b_sees_a() { return get(ba_, b_, a_); }
+
+ private:
+  static bool get(int& cached, const Region& x, const Region& y) {
+    if (cached < 0) cached = front_sees_whole(x, y) ? 1 : 0;
+    return cached == 1;
+  }
+  const Region& a_;
+  const Region& b_;
+  int ab_ = -1, ba_ = -1;
+};
+
+// How the front side of `x` faces `y`: side_facing, sharpened by the convex
 // body test (the inside of a cylinder faces all of a coaxial inner one even
 // though their bounds overlap).
-Facing facing_of(const Region& a, const Region& b) {
-  const Facing f = side_facing(a, b);
-  return f == Facing::partial && front_sees_whole(a, b) ? Facing::all : f;
+Facing facing_of(const Region& x, const Region& y, Sight& sight, bool x_is_a) {
+  const Facing f = side_facing(x, y);
+  return f == Facing::partial && (x_is_a ? sight.a_sees_b() : sight.b_sees_a()) ? Facing::all : f;
 }
 
-Plan plan_for(const Region& a, const Region& b, Facing& overall) {
-  const Facing ab = facing_of(a, b);
-  const Facing ba = ab == Facing::none ? Facing::none : facing_of(b, a);
+Plan plan_for(const Region& a, const Region& b, Sight& sight, Facing& overall) {
+  const Facing ab = facing_of(a, b, sight, true);
+  const Facing ba = ab == Facing::none ? Facing::none : facing_of(b, a, sight, false);
   Plan p;
   overall = (ab == Facing::none || ba == Facing::none) ? Facing::none
             : (ab == Facing::all && ba == Facing::all) ? Facing::all
@@ -137,16 +155,11 @@ Polygon4 polygon_of(const Region& r) {
   return {{r.hull[0], r.hull[2], r.hull[3], r.hull[1]}, r.cone.axis.normalized()};
 }
 
-double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, int64_t& evals) {
-  PointSet pts;
-  sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
-  evals += pts.size();
-  double sum = 0.0;
-  for (int k = 0; k < pts.size(); ++k)
-    sum += point_to_polygon(Vec3(pts.x[k], pts.y[k], pts.z[k]), Vec3(pts.nx[k], pts.ny[k], pts.nz[k]),
-                            inner);
-  return sum;
-}
+struct Unresolved;
+Unresolved unresolved_parts(const std::vector<double>& g, int order);
+
+double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, int64_t& evals,
+                        Unresolved* parts = nullptr);
 
 // Splits `r` so that one half is as far from `other` as possible, by the
 // distance measure `dist`: towards a shared edge or vertex this grades the
@@ -212,6 +225,21 @@ Unresolved unresolved_parts(const std::vector<double>& g, int order) {
     out.v += r.w[line] * (k1 * std::abs(cv1) + k2 * std::abs(cv2));
   }
   return out;
+}
+
+double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, int64_t& evals,
+                        Unresolved* parts) {
+  PointSet pts;
+  sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
+  evals += pts.size();
+  std::vector<double> terms(pts.size());
+  for (int k = 0; k < pts.size(); ++k)
+    terms[k] = point_to_polygon(Vec3(pts.x[k], pts.y[k], pts.z[k]), Vec3(pts.nx[k], pts.ny[k], pts.nz[k]),
+                                inner);
+  if (parts) *parts = unresolved_parts(terms, order);
+  double sum = 0.0;
+  for (double t : terms) sum += t;
+  return sum;
 }
 
 // Outer Gauss over `outer`, the contour integral over `inner`; `parts`, if
@@ -313,10 +341,13 @@ struct Recursion {
       const double rel = budget / magnitude(outer, inner, gap);
       n = std::clamp(inner_rule_order(outer, gap, rel), 2, kMaxExactOrder + 1);
     }
+    Unresolved parts;
+    bool have_parts = false;
     if (n <= kMaxExactOrder) {
       PairEstimate e;
       const double lo = exact_inner_pair(outer, poly, n, e.evaluations);
-      const double hi = exact_inner_pair(outer, poly, n + 2, e.evaluations);
+      const double hi = exact_inner_pair(outer, poly, n + 2, e.evaluations, &parts);
+      have_parts = true;
       work += kExactCost * e.evaluations;
       e.value = hi;
       e.error = std::abs(hi - lo);
@@ -335,7 +366,25 @@ struct Recursion {
       return;
     }
     Region c1, c2;
-    split_away_from(outer, inner, c1, c2);
+    // Touching: grade towards the contact. Apart (parallel plates at a small
+    // gap): across the direction the sum is least resolved, or, where the
+    // rule's order was out of reach, across the longer side (which lowers
+    // the rule's order). Splitting away from the polygon there only ever
+    // thinned strips along its edge while their error lay along them (2 × 2
+    // plates at gap 0.1: 8e7 evaluations, uncertified leaves).
+    if (gap > 0) {
+      if (have_parts) {
+        ParamBox x = outer.box, y = outer.box;
+        if (parts.u >= parts.v) x.u1 = y.u0 = 0.5 * (x.u0 + x.u1);
+        else x.v1 = y.v0 = 0.5 * (x.v0 + x.v1);
+        c1 = make_region(*outer.shape, outer.sign, x);
+        c2 = make_region(*outer.shape, outer.sign, y);
+      } else {
+        split_region(outer, c1, c2);
+      }
+    } else {
+      split_away_from(outer, inner, c1, c2);
+    }
     run_exact(c1, inner, poly, 0.5 * budget, depth + 1);
     run_exact(c2, inner, poly, 0.5 * budget, depth + 1);
   }
@@ -395,14 +444,15 @@ struct Recursion {
 
   void run(const Region& a, const Region& b, double budget, int depth, int touching_depth) {
     Facing facing;
-    Plan plan = plan_for(a, b, facing);
+    Sight sight(a, b);
+    Plan plan = plan_for(a, b, sight, facing);
     if (facing == Facing::none) return;
     // Every point of each side in front of every tangent plane of the other
     // (touching allowed): no cut anywhere, so the integrand is smooth where
     // the pair is apart, and the contour inner integral is exact where not.
     // (Planar pairs with a polygon side have the cheaper polygon formula.)
     if (!(a.planar && b.planar && (is_polygon(a) || is_polygon(b)))) {
-      const bool ab = front_sees_whole(a, b), ba = front_sees_whole(b, a);
+      const bool ab = sight.a_sees_b(), ba = sight.b_sees_a();
       const double bound = distance_lower_bound(a, b);
       if (ab && ba) {
         plan.smooth = true;

@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <set>
 
+#include "io/scene.h"
+#include "solver/compute.h"
 #include "validation/suite.h"
 
 namespace vfs {
@@ -74,6 +77,144 @@ std::set<std::string> slow_or_loose() {
 }
 INSTANTIATE_TEST_SUITE_P(Shared, TightValidationCase, ::testing::ValuesIn(scenes(slow_or_loose())),
                          case_name);
+
+// Finer patch grids (every surface's grid × 2, × 3): surface-level checks,
+// with every patch pair — rim-sharing wall/disk pairs, neighbouring wall
+// patches, each patch's self-view — inside the budget. The cases that take
+// about a second or less at × 2 (`vfsolve validate --refine 2`, docs/accuracy.md).
+const std::vector<std::string> kRefinedFast = {
+    "cases/par_rect_1x1_c1.yaml",      "cases/par_rect_1x1_c0.1.yaml",    "cases/perp_common_1_1_1.yaml",
+    "cases/perp_offset_vertical.yaml", "cases/coax_squares_1_2_h1.yaml",  "cases/disk_disk_1_2_h1.yaml",
+    "cases/disk_to_annulus.yaml",      "cases/tetra_face_to_face.yaml",   "cases/hemisphere_to_base.yaml",
+    "cases/hemisphere_to_itself.yaml", "cases/derived_cube_3x3.yaml",     "cases/cyl_base_to_base.yaml",
+    "cases/cyl_base_to_lateral.yaml",  "cases/cyl_lateral_to_base.yaml", "cases/cyl_lateral_to_lateral.yaml"};
+// The closed cylinder (touching rims, concave neighbours) also at 1e-8 and × 3.
+const std::vector<std::string> kClosedCylinder = {"cases/cyl_base_to_lateral.yaml",
+                                                  "cases/cyl_lateral_to_lateral.yaml"};
+
+class RefinedValidationCase : public ::testing::TestWithParam<std::string> {};
+TEST_P(RefinedValidationCase, GridTimes2At1e6) { expect_within(GetParam(), 1e-6, 2); }
+INSTANTIATE_TEST_SUITE_P(Shared, RefinedValidationCase, ::testing::ValuesIn(kRefinedFast), case_name);
+
+class RefinedCylinderCase : public ::testing::TestWithParam<std::string> {};
+TEST_P(RefinedCylinderCase, GridTimes2At1e8) { expect_within(GetParam(), 1e-8, 2); }
+TEST_P(RefinedCylinderCase, GridTimes3At1e6) { expect_within(GetParam(), 1e-6, 3); }
+INSTANTIATE_TEST_SUITE_P(Shared, RefinedCylinderCase, ::testing::ValuesIn(kClosedCylinder), case_name);
+
+ViewFactorResult solve(const std::string& yaml, double tol) {
+  ComputeOptions opt;
+  opt.solver.tolerance = tol;
+  opt.solver.enforce = Enforce::none;
+  return compute_view_factors(parse_scene(yaml, "inline.yaml"), opt);
+}
+
+// Every entry finite, in [0, 1], and its estimate finite and non-negative.
+void expect_sane(const ViewFactorResult& r) {
+  for (int64_t i = 0; i < r.view_factors.rows(); ++i)
+    for (int64_t j = 0; j < r.view_factors.cols(); ++j) {
+      const double f = r.view_factors(i, j);
+      ASSERT_TRUE(std::isfinite(f)) << i << "," << j;
+      EXPECT_GE(f, 0.0) << i << "," << j;
+      EXPECT_LE(f, 1.0) << i << "," << j;
+      if (r.error_estimates.size()) {
+        ASSERT_TRUE(std::isfinite(r.error_estimates(i, j)));
+        EXPECT_GE(r.error_estimates(i, j), 0.0);
+      }
+    }
+}
+
+// Surface factor s → t within tol of `exact`, the area-weighted estimate
+// not below the actual error.
+void expect_surface(const ViewFactorResult& r, int s, int t, long double exact, double tol) {
+  const double err = std::abs(r.surface_view_factors(s, t) - double(exact));
+  EXPECT_LE(err, tol) << s << " -> " << t << ": " << r.surface_view_factors(s, t) << " exact "
+                      << double(exact);
+  double est = 0, area = 0;
+  for (int64_t i = r.first_patch[s]; i < r.first_patch[s] + r.patch_count[s]; ++i) {
+    area += r.patch_area[i];
+    for (int64_t j = r.first_patch[t]; j < r.first_patch[t] + r.patch_count[t]; ++j)
+      est += r.patch_area[i] * r.error_estimates(i, j);
+  }
+  EXPECT_GE(est / area, err) << s << " -> " << t << ": estimate below the actual error";
+}
+
+// Aligned parallel rectangles a × b at gap c (Howell C-11), in long double:
+// at c = 1e-3 its terms are 1e6 times the result.
+long double parallel_rectangles(long double a, long double b, long double c) {
+  const long double X = a / c, Y = b / c, x = 1 + X * X, y = 1 + Y * Y;
+  return 2 / (std::numbers::pi_v<long double> * X * Y) *
+         (0.5L * std::log(x * y / (x + Y * Y)) + X * std::sqrt(y) * std::atan(X / std::sqrt(y)) +
+          Y * std::sqrt(x) * std::atan(Y / std::sqrt(x)) - X * std::atan(X) - Y * std::atan(Y));
+}
+
+// Coaxial parallel disks r1 → r2 at distance h (Howell C-41), the
+// cancellation-free form 2 (R2/R1)² / (X + √(X² − 4 (R2/R1)²)).
+long double coaxial_disks(long double r1, long double r2, long double h) {
+  const long double R1 = r1 / h, R2 = r2 / h, X = 1 + (1 + R2 * R2) / (R1 * R1), c = (R2 / R1) * (R2 / R1);
+  return 2 * c / (X + std::sqrt(X * X - 4 * c));
+}
+
+TEST(ThinGaps, ParallelSquaresAtGap1e3WithFinePatchGrids) {
+  // gap/size 1e-3 (the issue's thin gap), 6 × 6 patches each (rotated
+  // against each other): each near patch pair within its budget. (With
+  // 2 × 2 patches the pairs reach their work cap and miss 1e-6 — honestly
+  // flagged, still open: docs/accuracy.md.)
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: lower, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], patches: [6, 6]}
+  - {name: upper, type: rectangle, origin: [0, 0, 0.001], u: [0, 1, 0], v: [1, 0, 0], patches: [6, 6]}
+)",
+                                   1e-6);
+  expect_sane(r);
+  expect_surface(r, 0, 1, parallel_rectangles(1, 1, 1e-3L), 1e-6);
+  // A patch pair: the lower corner patch (1/6 × 1/6) to the upper patch
+  // right above it (the upper grid's patch 0 is the same corner).
+  const long double a = 1.0L / 6;
+  EXPECT_NEAR(r.view_factors(0, 36), double(parallel_rectangles(a, a, 1e-3L)), 1e-6);
+}
+
+TEST(ThinGaps, CoaxialDisksAtGap1e3WithFinePatchGrids) {
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: a, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [1, 2]}
+  - {name: b, type: disk, center: [0, 0, 0.001], normal: [0, 0, -1], radius: 1, patches: [1, 2]}
+)",
+                                   1e-6);
+  expect_sane(r);
+  expect_surface(r, 0, 1, coaxial_disks(1, 1, 1e-3L), 1e-6);
+}
+
+TEST(Degenerate, DiskOfRadius1e6Beside1e3) {
+  // A disk of radius 1e-6 facing one of radius 1e3 at distance 1: area
+  // ratio 1e18; F small → large = closed form, large → small by reciprocity.
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: small, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1.0e-6}
+  - {name: large, type: disk, center: [0, 0, 1], normal: [0, 0, -1], radius: 1.0e3, patches: [2, 2]}
+)",
+                                   1e-6);
+  expect_sane(r);
+  const long double f = coaxial_disks(1e-6L, 1e3L, 1);
+  expect_surface(r, 0, 1, f, 1e-6);
+  EXPECT_NEAR(r.surface_view_factors(1, 0), double(f * 1e-18L), 1e-6);
+}
+
+TEST(Degenerate, SphereCapOf1e3DegreesWithItsLid) {
+  // The inside of a cap of half-angle 1e-3° closed by its base disk: the
+  // lid sees only the cap, so F(cap → lid) = A_lid / A_cap = (1 + cos θ)/2 and
+  // the cap sees itself with the rest, (1 − cos θ)/2 ≈ 7.6e-11.
+  const double theta = 1e-3 * std::numbers::pi / 180;
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: cap, type: sphere, center: [0, 0, 0], radius: 1, theta: [0, 0.001], flip: true, patches: [2, 2]}
+  - {name: lid, type: disk, center: [0, 0, 0.99999999984769129], normal: [0, 0, 1], radius: 1.7453292519057202e-05}
+)",
+                                   1e-6);
+  expect_sane(r);
+  expect_surface(r, 0, 1, 0.5L * (1 + std::cos((long double)theta)), 1e-6);
+  expect_surface(r, 1, 0, 1, 1e-6);
+  EXPECT_NEAR(r.surface_view_factors(0, 0), 0.5 * (1 - std::cos(theta)), 1e-6);
+}
 
 }  // namespace
 }  // namespace vfs
