@@ -38,9 +38,11 @@ bool nothing_can_block(const Scene& scene) {
   // rest — front_sees_whole is certain): all of them lie on the boundary of
   // one convex body, and a segment between two points that face each other
   // runs through its interior, where no surface is.
+  // Pieces of one surface too: one mesh or polygon set can hold a facet
+  // between two others.
   for (const Piece& pa : pieces)
     for (const Piece& pb : pieces)
-      if (pa.surface != pb.surface && !front_sees_whole(pa.region, pb.region)) return false;
+      if (&pa != &pb && !front_sees_whole(pa.region, pb.region)) return false;
   // Blockers would have to be planar and outside too, and then block nothing.
   return true;
 }
