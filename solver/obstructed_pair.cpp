@@ -6,6 +6,7 @@
 #include <tuple>
 #include <vector>
 
+#include "solver/blocked_cylinder_view.h"
 #include "solver/blocked_polygon_view.h"
 #include "solver/gauss_legendre.h"
 #include "solver/point_set.h"
@@ -36,9 +37,19 @@ struct Inner {
   std::vector<const std::vector<Vec3>*> blockers;
   RayCount& count;
   const Occluder* ball = nullptr;  // the one candidate, a whole sphere, over a polygon target
+  // The one candidate, a whole cylinder, coaxial with a cylinder target
+  // (blocked_cylinder_view.h); cyl_tol per unit of |m| for its contour.
+  const Occluder* cyl = nullptr;
+  CoaxialTarget coax;
+  double cyl_tol = 0;
 
   double at(const Vec3& p, const Vec3& m) const {
     double v;
+    if (cyl && cylinder_hidden_view_of_coaxial(p, m, target, coax, cyl->cyl, cyl_tol * m.norm(),
+                                               count.evaluations, v)) {
+      ++count.evaluations;
+      return v;
+    }
     if (ball && ball_hidden_view_of_polygon(p, m, outline, ball->ball_center, ball->ball_radius, v)) {
       ++count.evaluations;
       return v;
@@ -277,6 +288,25 @@ std::vector<Quad> cut_at_kinks(const ConvexOutline& outer, const ConvexOutline& 
 
 PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& occ,
                              const std::vector<int>& candidates, double budget, RayCount& count) {
+  // A whole cylinder alone, coaxial with a cylinder target whose axial range
+  // is inside its own: exact over the hidden φ-interval. The target is the
+  // inner side; per outer point the conditions are checked again (else the
+  // transition-resolved integral).
+  if (candidates.size() == 1 && occ.items()[candidates[0]].cylinder) {
+    const Occluder& c = occ.items()[candidates[0]];
+    CoaxialTarget t;
+    const Region* inner = coaxial_cylinder_target(b, c.cyl, t) ? &b : coaxial_cylinder_target(a, c.cyl, t) ? &a : nullptr;
+    if (inner) {
+      const Region& outer = inner == &b ? a : b;
+      Inner in{*inner, occ, candidates, false, {}, {}, count, nullptr};
+      in.cyl = &c, in.coax = t;
+      // A tenth of the budget, spread over the outer side by |m|.
+      in.cyl_tol = 0.1 * budget / std::max(outer.area, 1e-300);
+      PairEstimate total;
+      adapt(std::vector<Region>{outer}, in, budget, total);
+      return total;
+    }
+  }
   bool blockers_polygons = true;
   for (int k : candidates) blockers_polygons = blockers_polygons && !occ.items()[k].outline.empty();
   // The inner side: a polygon when the exact inner integral applies, else

@@ -168,6 +168,15 @@ Occluders::Occluders(const Scene& scene) {
           o.ball = true, o.ball_center = body.center, o.ball_radius = body.radius;
         }
       }
+      if (surf.type == "cylinder") {
+        const ParamBox d = o.shape->domain();
+        const ConvexBody body = o.shape->enclosing_body();
+        if (body.kind == ConvexBody::Kind::cone && body.slope == 0 && d.u0 == 0 && d.u1 > 0 &&
+            d.dv() >= 2 * std::numbers::pi - 1e-12) {
+          o.cylinder = true;
+          o.cyl = {body.center, body.axis.normalized(), body.radius, d.u1};
+        }
+      }
       if (o.planar) {
         o.normal = o.whole.cone.axis.normalized();
         if (o.whole.hull_size == 4) {
@@ -223,6 +232,18 @@ ShaftResult Occluders::classify(const Region& a, int sa, const Region& b, int sb
     const Bounds& ob = o.whole.aabb;
     if ((ob.lo.array() > hi.array() + eps).any() || (ob.hi.array() < lo.array() - eps).any()) continue;
     if (distance_to_segment(o.whole.center, a.center, b.center) > o.whole.radius + reach + eps) continue;
+    if (!o.planar) {
+      // Both regions inside the convex solid whose boundary holds the piece
+      // (a ball; the infinite cylinder or cone of a lateral surface): a
+      // segment between them stays in the solid and meets its boundary at
+      // its ends only, so it crosses the piece nowhere between them (an
+      // outer cylinder around the pair, whose ends and inner surfaces it
+      // encloses).
+      const ConvexBody body = o.shape->enclosing_body();
+      if ((body.kind == ConvexBody::Kind::ball || body.kind == ConvexBody::Kind::cone) &&
+          a.shape->inside(body, a.box, eps) && b.shape->inside(body, b.box, eps))
+        continue;
+    }
     if (o.planar) {
       // Both regions on one closed side of the plane: no segment crosses it.
       const Vec3& origin = o.whole.anchor;
@@ -231,6 +252,13 @@ ShaftResult Occluders::classify(const Region& a, int sa, const Region& b, int sb
       side_range(b, o.normal, origin, blo, bhi);
       const double l = std::min(alo, blo), h = std::max(ahi, bhi);
       if (l >= -eps || h <= eps) continue;
+      // The same by the shapes' own exact half-space test (a hull of box
+      // corners overshoots a tilted cylinder's end planes).
+      ConvexBody front{ConvexBody::Kind::halfspace, origin, o.normal}, back = front;
+      back.axis = -o.normal;
+      if ((a.shape->inside(front, a.box, eps) && b.shape->inside(front, b.box, eps)) ||
+          (a.shape->inside(back, a.box, eps) && b.shape->inside(back, b.box, eps)))
+        continue;
       // One region in the plane itself: its segments start there and cross
       // the plane nowhere else.
       if ((alo >= -eps && ahi <= eps) || (blo >= -eps && bhi <= eps)) continue;

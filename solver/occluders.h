@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/scene.h"
+#include "solver/blocked_cylinder_view.h"
 #include "solver/region.h"
 
 namespace vfs {
@@ -35,6 +36,10 @@ struct Occluder {
   bool ball = false;
   Vec3 ball_center;
   double ball_radius = 0;
+  // A whole cylinder (lateral, φ over 360°): the exact coaxial formula of
+  // blocked_cylinder_view.h applies.
+  bool cylinder = false;
+  CylinderBlocker cyl;
 };
 
 enum class Shadowing {

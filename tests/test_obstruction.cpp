@@ -17,7 +17,10 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "io/scene.h"
+#include "solver/blocked_cylinder_view.h"
 #include "solver/blocked_polygon_view.h"
+#include "solver/blocked_region_view.h"
+#include "solver/contour_view.h"
 #include "solver/compute.h"
 #include "solver/obstructed_pair.h"
 #include "solver/patches.h"
@@ -268,6 +271,82 @@ TEST(Obstruction, ConcentricSpheresHideAQuarter) {
 TEST(Obstruction, ConcentricCylindersHideTheirShare) {
   EXPECT_NEAR(hidden_self_factor("/cases/conc_cyl_outer_to_outer.yaml"),
               2.0 - std::sqrt(2.0) - 0.328598251206169049, 1e-6);
+}
+
+// The exact hidden view behind a coaxial cylinder (blocked_cylinder_view.h).
+// conc_cyl_outer_to_outer: blocker r = 1/2 over z ∈ [0, 2], target the inside
+// of R = 1 over the same range. From p = (1, 0, z) on the target the tangents
+// to the blocker's circle meet at 2γ = 60° (sin γ = r/d), so the hidden arc
+// subtends 120° and is centred opposite p: φ ∈ [120°, 240°] (frame e1 = x).
+struct CoaxScene {
+  Scene scene = load_scene(default_validation_dir() + "/cases/conc_cyl_outer_to_outer.yaml");
+  PatchLayout layout = make_patches(scene);
+  Occluders occ{scene};
+  const Region& target = layout.patches[1].region;
+  const Occluder& blocker = occ.items()[0];
+  Region sub(double v0, double v1) const {
+    ParamBox box = target.box;
+    box.v0 = v0, box.v1 = v1;
+    return make_region(*target.shape, target.sign, box);
+  }
+};
+
+TEST(BlockedView, CoaxialCylinderHidesTheArcOfTheTangentWedge) {
+  const CoaxScene s;
+  ASSERT_TRUE(s.blocker.cylinder);
+  CoaxialTarget t;
+  ASSERT_TRUE(coaxial_cylinder_target(s.target, s.blocker.cyl, t));
+  ASSERT_NEAR(t.e1.x(), 1.0, 1e-15);  // the arc below is in this frame
+  const Vec3 p(1, 0, 0.7), m(-0.3, 0, 0);  // on the target, its inward normal
+  const double third = 2 * kPi / 3;
+  int64_t evals = 0;
+  double v;
+  // Wholly outside the hidden arc: nothing hidden.
+  for (auto [v0, v1] : {std::pair{0.0, third - 1e-9}, std::pair{4 * kPi / 3 + 1e-9, 2 * kPi}}) {
+    v = -1;
+    ASSERT_TRUE(cylinder_hidden_view_of_coaxial(p, m, s.sub(v0, v1), t, s.blocker.cyl, 1e-15, evals, v));
+    EXPECT_EQ(v, 0.0);
+  }
+  // Wholly inside it: all of the patch hidden, its unobstructed view.
+  for (auto [v0, v1] : {std::pair{third, 4 * kPi / 3}, std::pair{2.5, 3.5}}) {
+    const Region q = s.sub(v0, v1);
+    ASSERT_TRUE(cylinder_hidden_view_of_coaxial(p, m, q, t, s.blocker.cyl, 1e-15, evals, v));
+    EXPECT_NEAR(v, point_to_region_contour(p, m, q, false, 1e-15, evals), 1e-14);
+  }
+  // The arc's ends are where the shadow ray starts or stops hitting.
+  for (double phi : {third, 4 * kPi / 3})
+    for (double eps : {-1e-7, 1e-7}) {
+      const Vec3 x(std::cos(phi + eps), std::sin(phi + eps), 1.3);
+      const bool inside = phi == third ? eps > 0 : eps < 0;
+      EXPECT_EQ(s.blocker.shape->blocks_segment(p, x), inside) << phi << " " << eps;
+    }
+  // p inside the blocker's circle or outside the slab: not for this formula.
+  EXPECT_FALSE(cylinder_hidden_view_of_coaxial(Vec3(0.4, 0, 1), m, s.target, t, s.blocker.cyl, 1e-15, evals, v));
+  EXPECT_FALSE(cylinder_hidden_view_of_coaxial(Vec3(0.9, 0, 2.1), m, s.target, t, s.blocker.cyl, 1e-15, evals, v));
+}
+
+// Against the transition-resolved integral (shadow rays, bisection): points
+// on the target (self-view) and inside it with tilted normals, over the
+// whole target and over a patch the arc's end crosses.
+TEST(BlockedView, CoaxialCylinderAgreesWithTheSampledHiddenView) {
+  const CoaxScene s;
+  CoaxialTarget t;
+  ASSERT_TRUE(coaxial_cylinder_target(s.target, s.blocker.cyl, t));
+  int checked = 0;
+  for (const Region& q : {s.target, s.sub(0.3, 2.4)})
+    for (const auto& [p, m] : {std::pair{Vec3(std::cos(0.4), std::sin(0.4), 0.3), Vec3(-std::cos(0.4), -std::sin(0.4), 0)},
+                               std::pair{Vec3(0.75, 0, 1.0), Vec3(-1, 0, 0)},
+                               std::pair{Vec3(-0.2, 0.6, 0.0), Vec3(0, 0, 0.5)},
+                               std::pair{Vec3(0.55, -0.4, 2.0), Vec3(0.1, 0.1, -1)}}) {
+      int64_t evals = 0;
+      double exact = -1;
+      if (!cylinder_hidden_view_of_coaxial(p, m, q, t, s.blocker.cyl, 1e-14, evals, exact)) continue;
+      RayCount count;
+      const double sampled = blocked_view_of_region(p, m, q, s.occ, {0}, 24, count);
+      EXPECT_NEAR(exact, sampled, 1e-9) << p.transpose();
+      checked += exact > 1e-3;
+    }
+  EXPECT_GE(checked, 4);
 }
 
 TEST(Obstruction, SelfViewsAroundAnotherSurfaceCanBeBlocked) {
