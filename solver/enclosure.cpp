@@ -194,14 +194,26 @@ Residuals residuals(const RowMatrix& F, const std::vector<double>& area) {
   Residuals r;
   note_closure(r, sums(F));
   // Upper triangle against its mirror, in tiles so the mirror is read from
-  // cache rather than one row stride per entry.
+  // cache rather than one row stride per entry. Tile rows go to threads;
+  // their worst entries are merged in tile-row order with the same strict
+  // comparison, so the worst pair is the one the serial scan finds.
   const int64_t n = F.rows();
   constexpr int64_t kTile = 64;
-  for (int64_t i0 = 0; i0 < n; i0 += kTile)
+  const int64_t tile_rows = (n + kTile - 1) / kTile;
+  std::vector<Residuals> part(static_cast<size_t>(tile_rows));
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int64_t t = 0; t < tile_rows; ++t) {
+    const int64_t i0 = t * kTile;
     for (int64_t j0 = i0; j0 < n; j0 += kTile)
       for (int64_t i = i0; i < std::min(n, i0 + kTile); ++i)
         for (int64_t j = std::max(j0, i + 1); j < std::min(n, j0 + kTile); ++j)
-          note_reciprocity(r, area, i, j, F(i, j), F(j, i));
+          note_reciprocity(part[size_t(t)], area, i, j, F(i, j), F(j, i));
+  }
+  for (const Residuals& p : part)
+    if (p.max_reciprocity > r.max_reciprocity) {
+      r.max_reciprocity = p.max_reciprocity;
+      r.worst_reciprocity_row = p.worst_reciprocity_row, r.worst_reciprocity_col = p.worst_reciprocity_col;
+    }
   return r;
 }
 
