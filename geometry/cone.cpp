@@ -71,7 +71,6 @@ NormalCone Cone::normal_cone(const ParamBox& box) const {
   return {axis, std::min(detail::kPi, half + detail::kAngleMargin)};
 }
 
-
 bool Cone::blocks_segment(const Vec3& p, const Vec3& q) const {
   // |y⊥|² = ρ(h)² along y = p − c + τ d, h = y·axis: a quadratic in τ; a root
   // counts when 0 ≤ h ≤ H (which also keeps it on the right nappe) and φ is
@@ -94,10 +93,6 @@ bool Cone::blocks_segment(const Vec3& p, const Vec3& q) const {
   return false;
 }
 
-}  // namespace vfs
-
-namespace vfs {
-
 ConvexBody Cone::enclosing_body() const {
   ConvexBody b;
   b.kind = ConvexBody::Kind::cone;
@@ -108,10 +103,6 @@ ConvexBody Cone::enclosing_body() const {
   b.outward_sign = -1;  // x_h × x_φ points towards the axis
   return b;
 }
-
-}  // namespace vfs
-
-namespace vfs {
 
 bool Cone::inside(const ConvexBody& body, const ParamBox& box, double slack) const {
   const double k = (r1_ - r0_) / H_;

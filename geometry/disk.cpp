@@ -45,7 +45,6 @@ Bounds Disk::bounds(const ParamBox& box) const {
 
 NormalCone Disk::normal_cone(const ParamBox&) const { return {f_.axis, 0.0}; }  // planar
 
-
 bool Disk::blocks_segment(const Vec3& p, const Vec3& q) const {
   const Vec3 d = q - p;
   const double dn = f_.axis.dot(d);
@@ -57,10 +56,6 @@ bool Disk::blocks_segment(const Vec3& p, const Vec3& q) const {
   if (rho < r0_ || rho > r1_) return false;
   return segment::angle_in(std::atan2(y, x), a0_, a1_);
 }
-
-}  // namespace vfs
-
-namespace vfs {
 
 bool Disk::inside(const ConvexBody& body, const ParamBox& box, double slack) const {
   // Points c + ρ r̂(φ), ρ ≤ box.u1: within |Δ⊥| + ρ of the body's axis (or

@@ -94,7 +94,6 @@ std::pair<Vec3, double> Sphere::bounding_ball(const ParamBox& box) const {
   return ball;
 }
 
-
 bool Sphere::blocks_segment(const Vec3& p, const Vec3& q) const {
   // |p + τ d − c|² = R², then whether the crossing lies in the zone.
   const Vec3 d = q - p, w = p - c_;
@@ -111,10 +110,6 @@ bool Sphere::blocks_segment(const Vec3& p, const Vec3& q) const {
   return false;
 }
 
-}  // namespace vfs
-
-namespace vfs {
-
 ConvexBody Sphere::enclosing_body() const {
   ConvexBody b;
   b.kind = ConvexBody::Kind::ball;
@@ -123,10 +118,6 @@ ConvexBody Sphere::enclosing_body() const {
   b.outward_sign = 1;  // x_θ × x_φ points outwards
   return b;
 }
-
-}  // namespace vfs
-
-namespace vfs {
 
 bool Sphere::inside(const ConvexBody& body, const ParamBox& box, double slack) const {
   if (body.kind == ConvexBody::Kind::ball)  // concentric or not: the whole sphere

@@ -131,10 +131,6 @@ double point_to_region_contour(const Vec3& p, const Vec3& m, const Region& q, bo
   return value;
 }
 
-}  // namespace vfs
-
-namespace vfs {
-
 bool facing_part_is_phi_interval(const Region& q) {
   const ConvexBody body = q.shape->enclosing_body();
   return body.kind == ConvexBody::Kind::cone && q.sign * body.outward_sign > 0;
