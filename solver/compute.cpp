@@ -186,9 +186,6 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   rep.raw_max_closure = raw_max;
   rep.enclosure = enclosure;
   rep.pairs_culled = counts.pairs_culled;
-  rep.obstruction_possible = !nothing_can_block(scene);
-  rep.obstruction_computed = options.solver.obstruction == Obstruction::on ||
-                             (options.solver.obstruction == Obstruction::automatic && rep.obstruction_possible);
 
   for (auto [x, y] : hard_pairs)
     rep.hard_surface_pairs.push_back(scene.surfaces[x].name + " — " + scene.surfaces[y].name);
@@ -283,14 +280,17 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
   for (int i = 0; i < n; ++i) area[i] = layout.patches[i].area;
   // Obstruction: `auto` casts no ray where nothing can stand between two
   // surfaces (and the shaft test would find every pair unobstructed anyway).
+  // nothing_can_block compares every pair of pieces: asked once per run.
+  ComputeReport rep;
+  rep.obstruction_possible = !nothing_can_block(scene);
   const bool shadowing = s.obstruction == Obstruction::on ||
-                         (s.obstruction == Obstruction::automatic && !nothing_can_block(scene));
+                         (s.obstruction == Obstruction::automatic && rep.obstruction_possible);
+  rep.obstruction_computed = shadowing;
   std::optional<Occluders> occluders;
   if (shadowing) occluders.emplace(scene);
   const AssemblyOptions assembly{s.tolerance, s.order, options.progress, options.cancel,
                                  occluders ? &*occluders : nullptr};
 
-  ComputeReport rep;
   ViewFactorResult r;
   if (s.storage == Storage::sparse) {
     SparseExchange store(n);
