@@ -7,6 +7,9 @@
 //                                        lateral [64,128], end disks [16,128]; row sums
 //   vfsolve_bench box N TOL              outside of a box (N × N per face) and a
 //                                        facing panel, sparse storage
+//   vfsolve_bench write N [REPEATS] [PATH]  only the HDF5 write of a synthetic
+//                                        dense result of the cube's shape
+//                                        (6 N² patches), REPEATS times
 //
 // Times are of compute_view_factors (matrix, enforcement, residuals) and,
 // separately, of writing the HDF5 result to /tmp.
@@ -23,6 +26,7 @@
 #include <omp.h>
 
 #include "bench/closed_forms.h"
+#include "bench/synthetic_result.h"
 #include "io/result_file.h"
 #include "io/scene.h"
 #include "solver/compute.h"
@@ -210,6 +214,24 @@ int box_and_panel(int n, double tol, int threads) {
   return 0;
 }
 
+// Times write_result alone, back to back, on one synthetic result.
+int write_only(int n, int repeats, const std::string& path) {
+  const ViewFactorResult r = bench::synthetic_cube_result(n);
+  const double n_patches = double(r.patch_area.size());
+  fmt::print("synthetic dense result, {} patches: /view_factors {:.0f} MB + /error_estimates (float32) {:.0f} MB -> {}\n",
+             r.patch_area.size(), 8e-6 * n_patches * n_patches, 4e-6 * n_patches * n_patches, path);
+  for (int k = 0; k < repeats; ++k) {
+    const double c0 = cpu_seconds();
+    const auto w0 = std::chrono::steady_clock::now();
+    vfs::write_result(path, r);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    fmt::print("  HDF5 write {:.3f} s wall, {:.3f} s cpu\n", wall, cpu_seconds() - c0);
+    std::fflush(stdout);
+  }
+  std::remove(path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -222,12 +244,15 @@ int main(int argc, char** argv) {
     if (what == "box" && argc >= 4)
       return box_and_panel(std::atoi(argv[2]), std::atof(argv[3]),
                            argc > 4 ? std::atoi(argv[4]) : omp_get_max_threads());
+    if (what == "write" && argc >= 3)
+      return write_only(std::atoi(argv[2]), argc > 3 ? std::atoi(argv[3]) : 3,
+                        argc > 4 ? argv[4] : "/tmp/vfsolve_bench_write.h5");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vfsolve_bench: %s\n", e.what());
     return 2;
   }
   std::fprintf(stderr,
                "usage: vfsolve_bench cube N TOL [THREADS] | cylinder TOL [THREADS] | "
-               "box N TOL [THREADS]\n");
+               "box N TOL [THREADS] | write N [REPEATS] [PATH]\n");
   return 2;
 }

@@ -3,7 +3,9 @@
 // Writing: the result is checked first (sizes, patch ranges), before anything
 // touches the disk; then it goes to "<path>.tmp.<pid>" in the same folder,
 // which is flushed, closed, fsync'ed and renamed over `path`. On any failure
-// the temporary is removed and `path` is left as it was.
+// the temporary is removed and `path` is left as it was. The large
+// uncompressed matrices are created with their space allocated, and their
+// bytes written after HDF5 has closed the file (io/raw_dataset_write.h).
 //
 // Reading: accepts files written by other tools (h5py, ...): fixed or
 // variable-length strings, any integer width for integer datasets, any
@@ -34,6 +36,7 @@
 #include "io/hdf5_handle.h"
 #include "io/interrupt_safe_file.h"
 #include "io/non_finite.h"
+#include "io/raw_dataset_write.h"
 #include "io/scene.h"
 
 namespace vfs {
@@ -48,6 +51,9 @@ constexpr unsigned kDeflateLevel = 1;
 // Above this many values a dataset is written uncompressed and contiguous:
 // deflate runs at ~100 MB/s, which would dominate large runs' time.
 constexpr hsize_t kCompressUpTo = hsize_t(1) << 24;  // 16 Mi values = 128 MiB
+// Uncompressed matrices from this size on are written raw, after HDF5
+// (io/raw_dataset_write.h), and aligned in the file for O_DIRECT.
+constexpr hsize_t kRawWriteFrom = hsize_t(64) << 10;  // bytes
 
 // ---------------------------------------------------------------------------
 // Small RAII helpers (io/hdf5_handle.h).
@@ -189,9 +195,16 @@ void validate_for_write(const std::string& path, const ViewFactorResult& r) {
   for (const auto& n : r.surface_names) no_nul(n, "surface name '" + n + "'");
 }
 
+// The raw path writes memory as the file's bytes: only when the native
+// types are the file's (little-endian IEEE, as on x86-64 and arm64).
+bool native_types_are_file_types() {
+  return H5Tequal(H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE) > 0 &&
+         H5Tequal(H5T_NATIVE_FLOAT, H5T_IEEE_F32LE) > 0;
+}
+
 class Writer {
  public:
-  explicit Writer(const std::string& tmp) : tmp_(tmp) {}
+  explicit Writer(const std::string& tmp) : tmp_(tmp), raw_ok_(native_types_are_file_types()) {}
 
   void check(herr_t rc, const std::string& what) const {
     if (rc < 0) throw WriteFailure(with_reason(what));
@@ -265,6 +278,42 @@ class Writer {
     return ds;
   }
 
+  // A contiguous dataset whose space is allocated now and never filled by
+  // HDF5: its `size` bytes are written by write_raw_datasets after the file
+  // is closed (queued in raw_).
+  Handle raw_dataset(hid_t loc, const char* name, const std::string& full, hid_t file_type,
+                     const std::vector<hsize_t>& dims, uint64_t size,
+                     RawBytes bytes) {
+    const std::string what = "cannot write dataset '" + full + "'";
+    Handle space = make(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose, what);
+    Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, what);
+    check(H5Pset_layout(dcpl.get(), H5D_CONTIGUOUS), what);
+    check(H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY), what);
+    check(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER), what);
+    Handle ds = make(H5Dcreate2(loc, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(),
+                                H5P_DEFAULT),
+                     H5Dclose, what);
+    const haddr_t at = H5Dget_offset(ds.get());
+    if (at == HADDR_UNDEF) throw WriteFailure(with_reason(what + ": no file space allocated"));
+    raw_.push_back({full, uint64_t(at), size, std::move(bytes)});
+    return ds;
+  }
+
+  // Raw float64 [N, N] from a row-major matrix in memory.
+  Handle raw_f64(hid_t loc, const char* name, const std::string& full, const RowMatrix& m) {
+    const hsize_t rows = hsize_t(m.rows()), cols = hsize_t(m.cols());
+    const char* data = reinterpret_cast<const char*>(m.data());
+    return raw_dataset(loc, name, full, H5T_IEEE_F64LE, {rows, cols}, rows * cols * sizeof(double),
+                       [data](uint64_t first, size_t n, char* out) { std::memcpy(out, data + first, n); });
+  }
+
+  // Raw float32 [rows, cols] from rows of doubles.
+  Handle raw_f32_rows(hid_t loc, const char* name, const std::string& full, const RowSource& src) {
+    const hsize_t rows = hsize_t(src.rows), cols = hsize_t(src.cols);
+    return raw_dataset(loc, name, full, H5T_IEEE_F32LE, {rows, cols}, rows * cols * sizeof(float),
+                       float32_bytes_of_rows(cols, src.fill));
+  }
+
   // A dense [rows, cols] dataset of `file_type` filled from `src` in blocks of
   // rows (one chunk high), so only one block is ever held in memory.
   Handle rows_dataset(hid_t loc, const char* name, const std::string& full, hid_t file_type,
@@ -336,13 +385,16 @@ class Writer {
     dataset(loc, name, full, type.get(), type.get(), p.data(), {hsize_t(values.size())});
   }
 
-  void write(const ViewFactorResult& r) const {
+  void write(const ViewFactorResult& r) {
     const hsize_t S = r.surface_names.size();
     const hsize_t N = r.patch_area.size();
     const bool big = N > kDenseChunkThreshold && N * N <= kCompressUpTo;  // chunked + deflate
+    // Uncompressed [N, N] of at least kRawWriteFrom bytes in float32: raw.
+    const bool raw = raw_ok_ && !big && N * N * sizeof(float) >= kRawWriteFrom;
 
     Handle fapl = make(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create file properties");
     set_file_locking_tolerant(fapl.get());
+    check(H5Pset_alignment(fapl.get(), kRawWriteFrom, kRawAlignment), "cannot set file properties");
     // STRONG: closing the file also closes anything left open (on errors).
     check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "cannot set file properties");
     Handle file = make(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
@@ -366,6 +418,7 @@ class Writer {
       f64(patches.get(), "normal", "/patches/normal", r.patch_normal.data(), {N, 3});
 
       Handle vf = r.sparse ? csr(f, "view_factors_csr", r.view_factors_sparse)
+                  : raw    ? raw_f64(f, "view_factors", "/view_factors", r.view_factors)
                            : f64(f, "view_factors", "/view_factors", r.view_factors.data(), {N, N}, big);
       const hid_t v = vf.get();
       attr_f64(v, "tolerance", r.tolerance);
@@ -391,11 +444,15 @@ class Writer {
 
       f64(f, "surface_view_factors", "/surface_view_factors", r.surface_view_factors.data(),
           {S, S}, S > kDenseChunkThreshold);
-      if (r.error_estimates.size() != 0)
+      if (r.error_estimates.size() != 0 && raw)
+        raw_f64(f, "error_estimates", "/error_estimates", r.error_estimates);
+      else if (r.error_estimates.size() != 0)
         f64(f, "error_estimates", "/error_estimates", r.error_estimates.data(), {N, N}, big);
-      else if (r.error_rows)
+      else if (r.error_rows && raw)
         // Large runs: estimates in float32 (what the solver keeps of them),
         // half the bytes of the largest dataset after the factors.
+        raw_f32_rows(f, "error_estimates", "/error_estimates", r.error_rows);
+      else if (r.error_rows)
         rows_dataset(f, "error_estimates", "/error_estimates", H5T_IEEE_F32LE, r.error_rows, big);
       else if (r.sparse && r.error_estimates_sparse.size() != 0)
         csr(f, "error_estimates_csr", r.error_estimates_sparse);
@@ -414,10 +471,13 @@ class Writer {
       check(H5Fflush(f, H5F_SCOPE_GLOBAL), "cannot flush '" + tmp_ + "'");
     }  // every object handle closed here, before the file
     check(file.close(), "cannot close '" + tmp_ + "'");
+    write_raw_datasets(tmp_, raw_);
   }
 
  private:
   std::string tmp_;
+  bool raw_ok_;
+  std::vector<RawDataset> raw_;  // allocated, to be written after the close
 };
 
 // Best effort: the data reaches the disk before the rename makes it visible.

@@ -287,6 +287,23 @@ TEST_F(ResultFile, RoundTripLargeIsChunkedAndCompressed) {
   EXPECT_TRUE(deflate);
 }
 
+// Contiguous /view_factors of ≥ 64 KiB (here N = 150) are written raw after
+// HDF5 closes the file (io/raw_dataset_write.h): same values, a valid file,
+// the data aligned for O_DIRECT.
+TEST_F(ResultFile, RoundTripRawWrittenMatricesAreAlignedAndExact) {
+  const auto r = make_result({90, 60});
+  write_result(path("raw.h5"), r);
+  expect_same(r, read_result(path("raw.h5")));
+  EXPECT_EQ(listing(dir_), std::vector<std::string>{"raw.h5"});
+  H f{H5Fopen(path("raw.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  for (const char* name : {"/view_factors", "/error_estimates"}) {
+    H ds{H5Dopen2(f, name, H5P_DEFAULT), H5Dclose};
+    H dcpl{H5Dget_create_plist(ds), H5Pclose};
+    EXPECT_EQ(H5Pget_layout(dcpl), H5D_CONTIGUOUS) << name;
+    EXPECT_EQ(H5Dget_offset(ds) % 4096, 0u) << name;
+  }
+}
+
 TEST_F(ResultFile, RoundTripLargeSceneText) {
   auto r = make_result();
   r.scene_text.clear();

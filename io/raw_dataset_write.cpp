@@ -1,0 +1,166 @@
+#include "io/raw_dataset_write.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace vfs {
+namespace {
+
+// Bytes per write: large enough that the per-call cost vanishes, small
+// enough that the staging buffers stay in the caches' reach and two threads
+// keep the disk's queue busy (8 MiB measured best here, against 2 and 32).
+constexpr size_t kBlock = size_t(8) << 20;
+static_assert(kBlock % kRawAlignment == 0);
+
+class FileDescriptor {
+ public:
+  explicit FileDescriptor(int fd) : fd_(fd) {}
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  ~FileDescriptor() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
+struct FreeDeleter {
+  void operator()(char* p) const { std::free(p); }
+};
+
+// Writes all of [p, p + n) at `offset`; returns the bytes written before a
+// failure (errno then set), n on success.
+size_t write_fully(int fd, const char* p, size_t n, uint64_t offset) {
+  size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::pwrite(fd, p + done, n - done, off_t(offset + done));
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return done;
+    done += size_t(w);
+  }
+  return done;
+}
+
+// One block of one dataset.
+struct Job {
+  const RawDataset* set;
+  uint64_t first;  // byte offset within the dataset, a multiple of kBlock
+  size_t size;
+};
+
+class RawWriter {
+ public:
+  RawWriter(const std::string& path, std::vector<Job> jobs)
+      : path_(path),
+        jobs_(std::move(jobs)),
+        buffered_(::open(path.c_str(), O_WRONLY | O_CLOEXEC)),
+        direct_(::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_DIRECT)) {
+    if (buffered_.get() < 0)
+      throw std::runtime_error("cannot open '" + path + "' to write the datasets: " +
+                               std::strerror(errno));
+    direct_ok_ = direct_.get() >= 0;  // some file systems (tmpfs) refuse O_DIRECT
+  }
+
+  void run(unsigned threads) {
+    std::vector<std::thread> helpers;
+    for (unsigned t = 1; t < threads; ++t) helpers.emplace_back([this] { work(); });
+    work();
+    for (auto& h : helpers) h.join();
+    if (!error_.empty()) throw std::runtime_error(error_);
+  }
+
+ private:
+  void work() {
+    std::unique_ptr<char, FreeDeleter> stage(static_cast<char*>(std::aligned_alloc(kRawAlignment, kBlock)));
+    if (!stage) return fail("cannot allocate a staging buffer");
+    for (size_t k = next_.fetch_add(1); k < jobs_.size() && !failed_; k = next_.fetch_add(1)) {
+      const Job& job = jobs_[k];
+      try {
+        job.set->bytes(job.first, job.size, stage.get());
+      } catch (const std::exception& e) {
+        return fail("dataset '" + job.set->name + "': " + e.what());
+      }
+      const uint64_t at = job.set->file_offset + job.first;
+      // O_DIRECT needs aligned offsets and lengths: the aligned head of the
+      // block goes direct, an unaligned tail (last block only) buffered.
+      size_t done = 0;
+      if (direct_ok_ && at % kRawAlignment == 0) {
+        const size_t aligned = job.size / kRawAlignment * kRawAlignment;
+        done = write_fully(direct_.get(), stage.get(), aligned, at);
+        if (done < aligned && errno == EINVAL) direct_ok_ = false;  // refused: buffered from now on
+        done = done / kRawAlignment * kRawAlignment;
+      }
+      if (write_fully(buffered_.get(), stage.get() + done, job.size - done, at + done) !=
+          job.size - done)
+        return fail("cannot write dataset '" + job.set->name + "' into '" + path_ +
+                    "': " + std::strerror(errno));
+    }
+  }
+
+  void fail(const std::string& what) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (error_.empty()) error_ = what;
+    failed_ = true;
+  }
+
+  std::string path_;
+  std::vector<Job> jobs_;
+  FileDescriptor buffered_, direct_;
+  std::atomic<bool> direct_ok_{false};
+  std::atomic<size_t> next_{0};
+  std::atomic<bool> failed_{false};
+  std::mutex mutex_;
+  std::string error_;
+};
+
+}  // namespace
+
+float as_hdf5_float(double x) {
+  if (x > double(FLT_MAX)) return HUGE_VALF;
+  if (x < -double(FLT_MAX)) return -HUGE_VALF;
+  return float(x);
+}
+
+RawBytes float32_bytes_of_rows(uint64_t cols, const std::function<void(int64_t, double*)>& fill_row) {
+  const uint64_t row_bytes = cols * sizeof(float);
+  return [&fill_row, cols, row_bytes](uint64_t first, size_t n, char* out) {
+    std::vector<double> row(cols);
+    for (uint64_t pos = first, end = first + n; pos < end;) {
+      const uint64_t i = pos / row_bytes, col = pos % row_bytes / sizeof(float);
+      const uint64_t count = std::min<uint64_t>(cols - col, (end - pos) / sizeof(float));
+      if (count == 0) throw std::logic_error("float32 rows split inside a value");
+      fill_row(int64_t(i), row.data());
+      float* o = reinterpret_cast<float*>(out + (pos - first));
+      for (uint64_t k = 0; k < count; ++k) o[k] = as_hdf5_float(row[col + k]);
+      pos += count * sizeof(float);
+    }
+  };
+}
+
+void write_raw_datasets(const std::string& path, const std::vector<RawDataset>& sets) {
+  std::vector<Job> jobs;
+  for (const RawDataset& s : sets)
+    for (uint64_t first = 0; first < s.size; first += kBlock)
+      jobs.push_back({&s, first, size_t(std::min<uint64_t>(kBlock, s.size - first))});
+  if (jobs.empty()) return;
+  // Two writers keep the disk busy while the other stages its next block;
+  // more measured no faster on two cores.
+  const unsigned threads = jobs.size() < 2 ? 1u : std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  RawWriter(path, std::move(jobs)).run(threads);
+}
+
+}  // namespace vfs

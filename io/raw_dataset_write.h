@@ -1,0 +1,47 @@
+#pragma once
+// Writing the raw contents of large contiguous HDF5 datasets straight into
+// the file, after HDF5 has created them (space allocated early, never
+// filled) and closed the file.
+//
+// Why: through H5Dwrite the bytes go through the kernel's page cache, and
+// on this kind of VM allocating and copying into fresh page-cache pages costs
+// ~3 s of CPU per GB (docs/performance.md, "HDF5 write"). Here the bytes are
+// staged in small aligned buffers and written with O_DIRECT from two
+// threads, disjoint block ranges, falling back to ordinary writes where the
+// file system refuses O_DIRECT. The caller still fsyncs the file.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace vfs {
+
+using RawBytes = std::function<void(uint64_t first, size_t n, char* out)>;
+
+struct RawDataset {
+  std::string name;           // for error messages, e.g. "/view_factors"
+  uint64_t file_offset = 0;   // from H5Dget_offset
+  uint64_t size = 0;          // bytes
+  // Puts bytes [first, first + n) of the dataset's file representation
+  // into `out`. Called from several threads at once on disjoint ranges.
+  RawBytes bytes;
+};
+
+// The bytes of a float32 dataset with `cols` columns whose rows come as
+// doubles from `fill_row(i, out)` (kept by reference: it must outlive the
+// result). Blocks may start and end inside rows. Converts as HDF5 does.
+RawBytes float32_bytes_of_rows(uint64_t cols, const std::function<void(int64_t, double*)>& fill_row);
+
+// double -> float32 as HDF5's conversion does it: out-of-range values
+// become infinities (a plain cast rounds some of them to FLT_MAX).
+float as_hdf5_float(double x);
+
+// Alignment of the datasets' file offsets for O_DIRECT (H5Pset_alignment).
+constexpr uint64_t kRawAlignment = 4096;
+
+// Writes every dataset into the existing file `path`. Throws
+// std::runtime_error naming the dataset and the system's reason.
+void write_raw_datasets(const std::string& path, const std::vector<RawDataset>& sets);
+
+}  // namespace vfs
