@@ -7,6 +7,9 @@
 //                                        lateral [64,128], end disks [16,128]; row sums
 //   vfsolve_bench box N TOL              outside of a box (N × N per face) and a
 //                                        facing panel, sparse storage
+//   vfsolve_bench convex_mesh M          start-up of a mesh scene: the inside of a
+//                                        UV sphere of 4 M (M − 1) facets; times
+//                                        parsing and nothing_can_block
 //   vfsolve_bench write N [REPEATS] [PATH]  only the HDF5 write of a synthetic
 //                                        dense result of the cube's shape
 //                                        (6 N² patches), REPEATS times
@@ -26,10 +29,12 @@
 #include <omp.h>
 
 #include "bench/closed_forms.h"
+#include "bench/convex_mesh.h"
 #include "bench/synthetic_result.h"
 #include "io/result_file.h"
 #include "io/scene.h"
 #include "solver/compute.h"
+#include "solver/visibility.h"
 
 namespace {
 
@@ -214,6 +219,23 @@ int box_and_panel(int n, double tol, int threads) {
   return 0;
 }
 
+// Parsing and the "can anything block?" check of a large closed convex mesh.
+int convex_mesh(int m) {
+  const std::string stl = "/tmp/vfsolve_bench_sphere.stl";
+  const long facets = bench::write_inward_sphere_stl(stl, m);
+  const auto t0 = std::chrono::steady_clock::now();
+  const vfs::Scene scene = vfs::parse_scene(
+      "surfaces:\n  - {name: sphere, type: mesh, file: vfsolve_bench_sphere.stl}\n", "/tmp/sphere.yaml");
+  const auto t1 = std::chrono::steady_clock::now();
+  const bool nothing = vfs::nothing_can_block(scene);
+  const auto t2 = std::chrono::steady_clock::now();
+  std::remove(stl.c_str());
+  using seconds = std::chrono::duration<double>;
+  fmt::print("inside of a UV sphere, {} facets: parse {:.3f} s, nothing_can_block {:.3f} s ({})\n", facets,
+             seconds(t1 - t0).count(), seconds(t2 - t1).count(), nothing ? "true" : "false");
+  return 0;
+}
+
 // Times write_result alone, back to back, on one synthetic result.
 int write_only(int n, int repeats, const std::string& path) {
   const ViewFactorResult r = bench::synthetic_cube_result(n);
@@ -244,6 +266,7 @@ int main(int argc, char** argv) {
     if (what == "box" && argc >= 4)
       return box_and_panel(std::atoi(argv[2]), std::atof(argv[3]),
                            argc > 4 ? std::atoi(argv[4]) : omp_get_max_threads());
+    if (what == "convex_mesh" && argc >= 3) return convex_mesh(std::atoi(argv[2]));
     if (what == "write" && argc >= 3)
       return write_only(std::atoi(argv[2]), argc > 3 ? std::atoi(argv[3]) : 3,
                         argc > 4 ? argv[4] : "/tmp/vfsolve_bench_write.h5");
@@ -253,6 +276,6 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr,
                "usage: vfsolve_bench cube N TOL [THREADS] | cylinder TOL [THREADS] | "
-               "box N TOL [THREADS] | write N [REPEATS] [PATH]\n");
+               "box N TOL [THREADS] | convex_mesh M | write N [REPEATS] [PATH]\n");
   return 2;
 }

@@ -25,6 +25,7 @@
 #include "solver/obstructed_pair.h"
 #include "solver/patches.h"
 #include "solver/visibility.h"
+#include "tests/inward_cube.h"
 #include "validation/suite.h"
 
 namespace vfs {
@@ -114,15 +115,7 @@ TEST(Obstruction, APlateCoveringTheShaftHidesThePairWithoutRays) {
 }
 
 TEST(Obstruction, ConvexEnclosureCastsNoRayInAuto) {
-  const ViewFactorResult r = run(R"(
-surfaces:
-  - {name: z0, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], patches: [2, 2]}
-  - {name: z1, type: rectangle, origin: [0, 0, 1], u: [0, 1, 0], v: [1, 0, 0], patches: [2, 2]}
-  - {name: x0, type: rectangle, origin: [0, 0, 0], u: [0, 1, 0], v: [0, 0, 1]}
-  - {name: x1, type: rectangle, origin: [1, 0, 0], u: [0, 0, 1], v: [0, 1, 0]}
-  - {name: y0, type: rectangle, origin: [0, 0, 0], u: [0, 0, 1], v: [1, 0, 0]}
-  - {name: y1, type: rectangle, origin: [0, 1, 0], u: [1, 0, 0], v: [0, 0, 1]}
-)");
+  const ViewFactorResult r = run("\nsurfaces:" + testing::inward_cube_faces(", patches: [2, 2]"));
   EXPECT_EQ(r.obstruction_computed, 0);
   EXPECT_EQ(r.shadow_rays, 0);
 }
@@ -131,15 +124,7 @@ surfaces:
 // centre radiating from both sides: rows still sum to 1, obstructed factors
 // never exceed unobstructed ones, and any thread count gives the same bits.
 std::string cube_with_plate() {
-  return R"(
-surfaces:
-  - {name: z0, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}
-  - {name: z1, type: rectangle, origin: [0, 0, 1], u: [0, 1, 0], v: [1, 0, 0]}
-  - {name: x0, type: rectangle, origin: [0, 0, 0], u: [0, 1, 0], v: [0, 0, 1]}
-  - {name: x1, type: rectangle, origin: [1, 0, 0], u: [0, 0, 1], v: [0, 1, 0]}
-  - {name: y0, type: rectangle, origin: [0, 0, 0], u: [0, 0, 1], v: [1, 0, 0]}
-  - {name: y1, type: rectangle, origin: [0, 1, 0], u: [1, 0, 0], v: [0, 0, 1]}
-  - {name: plate_up, type: rectangle, origin: [0.25, 0.25, 0.5], u: [0.5, 0, 0], v: [0, 0.5, 0]}
+  return "\nsurfaces:" + testing::inward_cube_faces() + R"(  - {name: plate_up, type: rectangle, origin: [0.25, 0.25, 0.5], u: [0.5, 0, 0], v: [0, 0.5, 0]}
   - {name: plate_down, type: rectangle, origin: [0.25, 0.25, 0.5], u: [0, 0.5, 0], v: [0.5, 0, 0]}
 )";
 }

@@ -1,25 +1,20 @@
 // Where no third surface could ever block a line of sight.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <numbers>
 #include <string>
+#include <vector>
 
+#include "solver/region.h"
 #include "solver/visibility.h"
+#include "tests/inward_cube.h"
 
 namespace vfs {
 namespace {
 
-std::string cube_faces() {
-  // Inward-facing unit cube.
-  return R"(
-  - {name: z0, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}
-  - {name: z1, type: rectangle, origin: [0, 0, 1], u: [0, 1, 0], v: [1, 0, 0]}
-  - {name: x0, type: rectangle, origin: [0, 0, 0], u: [0, 1, 0], v: [0, 0, 1]}
-  - {name: x1, type: rectangle, origin: [1, 0, 0], u: [0, 0, 1], v: [0, 1, 0]}
-  - {name: y0, type: rectangle, origin: [0, 0, 0], u: [0, 0, 1], v: [1, 0, 0]}
-  - {name: y1, type: rectangle, origin: [0, 1, 0], u: [1, 0, 0], v: [0, 0, 1]}
-)";
-}
+std::string cube_faces() { return testing::inward_cube_faces(); }
 
 TEST(Visibility, ConvexEnclosureNeedsNoShadowTests) {
   EXPECT_TRUE(nothing_can_block(parse_scene("surfaces:" + cube_faces(), "cube.yaml")));
@@ -116,6 +111,62 @@ TEST(Visibility, AFacetOfTheSameMeshCanBlock) {
   const std::string scene = "surfaces:\n  - {name: m, type: mesh, file: ";
   EXPECT_FALSE(nothing_can_block(parse_scene(scene + "vis_three.stl}\n", dir + "three.yaml")));
   EXPECT_TRUE(nothing_can_block(parse_scene(scene + "vis_two.stl}\n", dir + "two.yaml")));
+}
+
+// The check as it was, every piece against every other (P² front_sees_whole).
+bool every_piece_sees_every_other(const Scene& scene) {
+  std::vector<Region> pieces;
+  for (const Surface& s : scene.surfaces)
+    for (size_t p = 0; p < s.pieces.size(); ++p)
+      pieces.push_back(make_region(*s.pieces[p], s.normal_sign(int(p)), s.pieces[p]->domain()));
+  for (size_t a = 0; a < pieces.size(); ++a)
+    for (size_t b = 0; b < pieces.size(); ++b)
+      if (a != b && !front_sees_whole(pieces[a], pieces[b])) return false;
+  return true;
+}
+
+// A UV sphere (m bands, 2m meridians) as ASCII STL, facing inwards or out,
+// with vertex (band, meridian) = (m / 2, 0) moved to `dent` × its radius.
+std::string sphere_stl(int m, bool inwards, double dent) {
+  auto point = [&](int band, int meridian) {
+    const double t = std::numbers::pi * band / m, p = std::numbers::pi * meridian / m;
+    const double r = band == m / 2 && meridian % (2 * m) == 0 ? dent : 1.0;
+    char text[128];
+    std::snprintf(text, sizeof text, "%.17g %.17g %.17g", r * std::sin(t) * std::cos(p),
+                  r * std::sin(t) * std::sin(p), r * std::cos(t));
+    return std::string(text);
+  };
+  std::string stl = "solid s\n";
+  auto facet = [&](const std::string& a, const std::string& b, const std::string& c) {
+    stl += "facet normal 0 0 0\nouter loop\nvertex " + a + "\nvertex " + (inwards ? b : c) +
+           "\nvertex " + (inwards ? c : b) + "\nendloop\nendfacet\n";
+  };
+  for (int band = 0; band < m; ++band)
+    for (int j = 0; j < 2 * m; ++j) {
+      if (band > 0) facet(point(band, j), point(band, j + 1), point(band + 1, j));
+      if (band < m - 1) facet(point(band, j + 1), point(band + 1, j + 1), point(band + 1, j));
+    }
+  return stl + "endsolid s\n";
+}
+
+// The tree search asks only the pieces near or behind each facet's plane:
+// the same answers as every pair on closed convex meshes (true) and on
+// meshes with a dent or a bump, facing in or out (false).
+TEST(Visibility, LargeMeshesAnswerAsEveryPairDoes) {
+  const std::string dir = ::testing::TempDir();
+  struct Case { const char* name; bool inwards; double dent; bool expected; };
+  for (const Case c : {Case{"in", true, 1.0, true}, Case{"out", false, 1.0, false},
+                       Case{"dent", true, 0.9, false}, Case{"bump", true, 1.1, false},
+                       Case{"out_dent", false, 0.9, false}}) {
+    std::ofstream(dir + "vis_sphere_" + c.name + ".stl") << sphere_stl(8, c.inwards, c.dent);
+    const Scene scene = parse_scene(std::string("surfaces:\n  - {name: m, type: mesh, file: vis_sphere_") +
+                                        c.name + ".stl}\n", dir + "sphere.yaml");
+    EXPECT_EQ(every_piece_sees_every_other(scene), c.expected) << c.name;
+    EXPECT_EQ(nothing_can_block(scene), c.expected) << c.name;
+  }
+  // Several surfaces: the inward cube's faces.
+  const Scene cube = parse_scene("surfaces:" + cube_faces(), dir + "cube.yaml");
+  EXPECT_TRUE(every_piece_sees_every_other(cube) && nothing_can_block(cube));
 }
 
 }  // namespace
