@@ -19,9 +19,10 @@ namespace vfs {
 namespace {
 
 // Bytes per write: large enough that the per-call cost vanishes, small
-// enough that the staging buffers stay in the caches' reach and two threads
-// keep the disk's queue busy (8 MiB measured best here, against 2 and 32).
-constexpr size_t kBlock = size_t(8) << 20;
+// enough that two threads keep the disk's queue busy and the staging
+// buffers add little to the peak memory (4 and 8 MiB measured alike here,
+// 2 and 32 MiB slower).
+constexpr size_t kBlock = size_t(4) << 20;
 static_assert(kBlock % kRawAlignment == 0);
 
 class FileDescriptor {

@@ -394,7 +394,8 @@ class Writer {
 
     Handle fapl = make(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create file properties");
     set_file_locking_tolerant(fapl.get());
-    check(H5Pset_alignment(fapl.get(), kRawWriteFrom, kRawAlignment), "cannot set file properties");
+    if (raw)  // (not otherwise: it would pad every large compressed chunk too)
+      check(H5Pset_alignment(fapl.get(), kRawWriteFrom, kRawAlignment), "cannot set file properties");
     // STRONG: closing the file also closes anything left open (on errors).
     check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG), "cannot set file properties");
     Handle file = make(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),

@@ -119,6 +119,9 @@ bool nothing_can_block(const Scene& scene) {
   // Whole pieces rather than patches: as conclusive (a piece lies in one
   // plane, or on one convex body) and far fewer.
   std::vector<Piece> pieces;
+  size_t piece_count = 0;
+  for (const Surface& s : scene.surfaces) piece_count += s.pieces.size();
+  pieces.reserve(piece_count);
   for (size_t k = 0; k < scene.surfaces.size(); ++k)
     for (size_t p = 0; p < scene.surfaces[k].pieces.size(); ++p) {
       const Shape& shape = *scene.surfaces[k].pieces[p];
