@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 namespace vfs {
@@ -78,7 +79,11 @@ class RawWriter {
 
   void run(unsigned threads) {
     std::vector<std::thread> helpers;
-    for (unsigned t = 1; t < threads; ++t) helpers.emplace_back([this] { work(); });
+    try {
+      for (unsigned t = 1; t < threads; ++t) helpers.emplace_back([this] { work(); });
+    } catch (const std::system_error&) {
+      // No thread to be had: the ones running (at least this one) do it all.
+    }
     work();
     for (auto& h : helpers) h.join();
     if (!error_.empty()) throw std::runtime_error(error_);

@@ -389,8 +389,8 @@ class Writer {
     const hsize_t S = r.surface_names.size();
     const hsize_t N = r.patch_area.size();
     const bool big = N > kDenseChunkThreshold && N * N <= kCompressUpTo;  // chunked + deflate
-    // Uncompressed [N, N] of at least kRawWriteFrom bytes in float32: raw.
-    const bool raw = raw_ok_ && !big && N * N * sizeof(float) >= kRawWriteFrom;
+    // Dense, uncompressed [N, N] of at least kRawWriteFrom bytes in float32: raw.
+    const bool raw = raw_ok_ && !r.sparse && !big && N * N * sizeof(float) >= kRawWriteFrom;
 
     Handle fapl = make(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create file properties");
     set_file_locking_tolerant(fapl.get());
