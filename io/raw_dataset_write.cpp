@@ -21,8 +21,8 @@ namespace {
 
 // Bytes per write: large enough that the per-call cost vanishes, small
 // enough that two threads keep the disk's queue busy and the staging
-// buffers add little to the peak memory (4 and 8 MiB measured alike here,
-// 2 and 32 MiB slower).
+// buffers add little to the peak memory (4 and 8 MiB measured alike here;
+// 2 and 32 MiB slower in single runs).
 constexpr size_t kBlock = size_t(4) << 20;
 static_assert(kBlock % kRawAlignment == 0);
 
