@@ -42,4 +42,36 @@ inline long write_inward_sphere_stl(const std::string& path, int m) {
   return facets;
 }
 
+// Writes the inside of the unit cube, each face k × k squares of two
+// triangles (12 k² facets, many coplanar), to `path`; returns the facets.
+inline long write_inward_box_stl(const std::string& path, int k) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  long facets = 0;
+  auto facet = [&](const double* a, const double* b, const double* c) {
+    fmt::print(f, "facet normal 0 0 0\nouter loop\nvertex {:.17g} {:.17g} {:.17g}\nvertex {:.17g} {:.17g} {:.17g}\n"
+               "vertex {:.17g} {:.17g} {:.17g}\nendloop\nendfacet\n", a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]);
+    ++facets;
+  };
+  std::fputs("solid box\n", f);
+  // Face: origin o, edge directions u, v with u × v pointing inwards.
+  const double faces[6][3][3] = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}},
+                                 {{0, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                 {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}}, {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}}};
+  for (const auto& face : faces)
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < k; ++j) {
+        double p[4][3];
+        for (int c = 0; c < 4; ++c) {
+          const double s = double(i + (c & 1)) / k, t = double(j + (c >> 1)) / k;
+          for (int d = 0; d < 3; ++d) p[c][d] = face[0][d] + s * face[1][d] + t * face[2][d];
+        }
+        facet(p[0], p[1], p[3]);
+        facet(p[0], p[3], p[2]);
+      }
+  std::fputs("endsolid box\n", f);
+  std::fclose(f);
+  return facets;
+}
+
 }  // namespace bench

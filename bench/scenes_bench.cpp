@@ -7,9 +7,10 @@
 //                                        lateral [64,128], end disks [16,128]; row sums
 //   vfsolve_bench box N TOL              outside of a box (N × N per face) and a
 //                                        facing panel, sparse storage
-//   vfsolve_bench convex_mesh M          start-up of a mesh scene: the inside of a
-//                                        UV sphere of 4 M (M − 1) facets; times
-//                                        parsing and nothing_can_block
+//   vfsolve_bench convex_mesh M [box]    start-up of a mesh scene: the inside of a
+//                                        UV sphere of 4 M (M − 1) facets, or of a
+//                                        cube of 12 M² facets; times parsing and
+//                                        nothing_can_block
 //   vfsolve_bench write N [REPEATS] [PATH]  only the HDF5 write of a synthetic
 //                                        dense result of the cube's shape
 //                                        (6 N² patches), REPEATS times
@@ -220,9 +221,9 @@ int box_and_panel(int n, double tol, int threads) {
 }
 
 // Parsing and the "can anything block?" check of a large closed convex mesh.
-int convex_mesh(int m) {
+int convex_mesh(int m, bool box) {
   const std::string stl = "/tmp/vfsolve_bench_sphere.stl";
-  const long facets = bench::write_inward_sphere_stl(stl, m);
+  const long facets = box ? bench::write_inward_box_stl(stl, m) : bench::write_inward_sphere_stl(stl, m);
   const auto t0 = std::chrono::steady_clock::now();
   const vfs::Scene scene = vfs::parse_scene(
       "surfaces:\n  - {name: sphere, type: mesh, file: vfsolve_bench_sphere.stl}\n", "/tmp/sphere.yaml");
@@ -231,7 +232,7 @@ int convex_mesh(int m) {
   const auto t2 = std::chrono::steady_clock::now();
   std::remove(stl.c_str());
   using seconds = std::chrono::duration<double>;
-  fmt::print("inside of a UV sphere, {} facets: parse {:.3f} s, nothing_can_block {:.3f} s ({})\n", facets,
+  fmt::print("inside of a {}, {} facets: parse {:.3f} s, nothing_can_block {:.3f} s ({})\n", box ? "box" : "UV sphere", facets,
              seconds(t1 - t0).count(), seconds(t2 - t1).count(), nothing ? "true" : "false");
   return 0;
 }
@@ -266,7 +267,8 @@ int main(int argc, char** argv) {
     if (what == "box" && argc >= 4)
       return box_and_panel(std::atoi(argv[2]), std::atof(argv[3]),
                            argc > 4 ? std::atoi(argv[4]) : omp_get_max_threads());
-    if (what == "convex_mesh" && argc >= 3) return convex_mesh(std::atoi(argv[2]));
+    if (what == "convex_mesh" && argc >= 3)
+      return convex_mesh(std::atoi(argv[2]), argc > 3 && std::string(argv[3]) == "box");
     if (what == "write" && argc >= 3)
       return write_only(std::atoi(argv[2]), argc > 3 ? std::atoi(argv[3]) : 3,
                         argc > 4 ? argv[4] : "/tmp/vfsolve_bench_write.h5");
@@ -276,6 +278,6 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr,
                "usage: vfsolve_bench cube N TOL [THREADS] | cylinder TOL [THREADS] | "
-               "box N TOL [THREADS] | convex_mesh M | write N [REPEATS] [PATH]\n");
+               "box N TOL [THREADS] | convex_mesh M [box] | write N [REPEATS] [PATH]\n");
   return 2;
 }

@@ -27,21 +27,29 @@ class PieceTree {
     if (!order_.empty()) build(0, int(order_.size()));
   }
 
-  // Calls visit(k) for every piece k with a hull point x at n·(x − p0) ≤
-  // limit (n a unit normal); returns false as soon as a visit does.
+  // Calls visit(k) for every piece k that may not pass: a hull point x at
+  // n·(x − p0) ≤ limit (n a unit normal), except corner-hull pieces with
+  // every corner at n·(x − p0) ≥ 0 (on the plane or in front: they pass, see
+  // below). Returns false as soon as a visit does.
+  // `whole_nodes`: whether a box's bound ≥ 0 may stand for its corners'
+  // (the bound's round-off must stay below front_sees_whole's slack).
   template <class Visit>
-  bool each_near_or_behind(const Vec3& n, const Vec3& p0, double limit, Visit&& visit) const {
+  bool each_near_or_behind(const Vec3& n, const Vec3& p0, double limit, bool whole_nodes,
+                           Visit&& visit) const {
     std::vector<int> stack{0};
     while (!stack.empty()) {
       const Node& node = nodes_[size_t(stack.back())];
       stack.pop_back();
       const Vec3 mid = 0.5 * (node.box.lo + node.box.hi), half = 0.5 * (node.box.hi - node.box.lo);
-      if (n.dot(mid - p0) - n.cwiseAbs().dot(half) > limit) continue;  // wholly in front
+      const double low = n.dot(mid - p0) - n.cwiseAbs().dot(half);
+      if (low > limit || (whole_nodes && low >= 0 && node.corner_hulls)) continue;  // wholly in front
       if (node.left < 0) {
-        for (int i = node.first; i < node.first + node.count; ++i)
-          if (lowest(pieces_[size_t(order_[size_t(i)])].region, n, p0) <= limit &&
-              !visit(order_[size_t(i)]))
+        for (int i = node.first; i < node.first + node.count; ++i) {
+          const Region& r = pieces_[size_t(order_[size_t(i)])].region;
+          const double lo = lowest(r, n, p0);
+          if (lo <= limit && !(lo >= 0 && r.shape->hull_is_corners()) && !visit(order_[size_t(i)]))
             return false;
+        }
       } else {
         stack.push_back(node.left);
         stack.push_back(node.right);
@@ -61,6 +69,7 @@ class PieceTree {
   struct Node {
     Bounds box;
     int first, count;
+    bool corner_hulls;  // every piece's hull is its corners
     int left = -1, right = -1;
   };
   static constexpr int kLeafSize = 4;
@@ -69,15 +78,17 @@ class PieceTree {
   // longest side; returns its index.
   int build(int first, int count) {
     Bounds box{Vec3::Constant(1e300), Vec3::Constant(-1e300)};
+    bool corner_hulls = true;
     for (int i = first; i < first + count; ++i) {
       const Region& r = pieces_[size_t(order_[size_t(i)])].region;
+      corner_hulls = corner_hulls && r.shape->hull_is_corners();
       for (int k = 0; k < r.hull_size; ++k) {
         box.lo = box.lo.cwiseMin(r.hull[size_t(k)]);
         box.hi = box.hi.cwiseMax(r.hull[size_t(k)]);
       }
     }
     const int at = int(nodes_.size());
-    nodes_.push_back({box, first, count});
+    nodes_.push_back({box, first, count, corner_hulls});
     if (count <= kLeafSize) return at;
     int axis = 0;
     (box.hi - box.lo).maxCoeff(&axis);
@@ -140,6 +151,12 @@ bool nothing_can_block(const Scene& scene) {
   // test sees them all in front), so only the pieces near or behind the
   // plane are asked, found through the tree. "Clearly": beyond 1e-9 of the
   // scene's size, far above the side test's 1e-12 round-off allowance.
+  // Pieces whose hull is their corners (rectangles, triangles, quads) with
+  // every corner on or in front of the plane (≥ 0 exactly) pass too:
+  // front_sees_whole then falls back to Shape::inside, which tests the same
+  // corners against the same plane with a slack (shapes that override
+  // inside() — disks, spheres, cones — have no corner hull). That keeps
+  // the coplanar facets of a finely meshed box face out of the P² count.
   Bounds all{Vec3::Constant(1e300), Vec3::Constant(-1e300)};
   for (const Piece& p : pieces)
     for (int k = 0; k < p.region.hull_size; ++k) {
@@ -147,12 +164,17 @@ bool nothing_can_block(const Scene& scene) {
       all.hi = all.hi.cwiseMax(p.region.hull[size_t(k)]);
     }
   const double clear = pieces.empty() ? 0.0 : 1e-9 * (all.hi - all.lo).norm();
+  // A box bound's round-off is ~1e-15 of the coordinates' magnitude; the
+  // corner test's slack 1e-9 of the facet's size.
+  const double magnitude = pieces.empty() ? 0.0 : std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff());
   const PieceTree tree(pieces);
   for (size_t a = 0; a < pieces.size(); ++a) {
     const Region& ra = pieces[a].region;
     auto sees = [&](int b) { return size_t(b) == a || front_sees_whole(ra, pieces[size_t(b)].region); };
     if (ra.planar) {
-      if (!tree.each_near_or_behind(ra.cone.axis.normalized(), ra.anchor, clear, sees)) return false;
+      const bool whole_nodes = ra.radius >= 1e-6 * magnitude;
+      if (!tree.each_near_or_behind(ra.cone.axis.normalized(), ra.anchor, clear, whole_nodes, sees))
+        return false;
     } else {
       for (size_t b = 0; b < pieces.size(); ++b)
         if (!sees(int(b))) return false;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "solver/region.h"
@@ -161,6 +162,40 @@ TEST(Visibility, LargeMeshesAnswerAsEveryPairDoes) {
     std::ofstream(dir + "vis_sphere_" + c.name + ".stl") << sphere_stl(8, c.inwards, c.dent);
     const Scene scene = parse_scene(std::string("surfaces:\n  - {name: m, type: mesh, file: vis_sphere_") +
                                         c.name + ".stl}\n", dir + "sphere.yaml");
+    EXPECT_EQ(every_piece_sees_every_other(scene), c.expected) << c.name;
+    EXPECT_EQ(nothing_can_block(scene), c.expected) << c.name;
+  }
+  // A finely meshed box: many coplanar facets, which pass on their corners
+  // without front_sees_whole; in (true), out, and with one vertex moved off
+  // a face, inwards or out (false).
+  auto box_stl = [](bool inwards, double moved) {
+    std::string stl = "solid b\n";
+    const int k = 4;
+    const double faces[6][3][3] = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}},
+                                   {{0, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                   {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}}, {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}}};
+    for (int f = 0; f < 6; ++f)
+      for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j) {
+          std::string p[4];
+          for (int c = 0; c < 4; ++c) {
+            const int a = i + (c & 1), b = j + (c >> 1);
+            double x[3];
+            for (int d = 0; d < 3; ++d) x[d] = faces[f][0][d] + a * faces[f][1][d] / k + b * faces[f][2][d] / k;
+            if (f == 0 && a == 2 && b == 2) x[2] += moved;  // an inner vertex of the floor
+            p[c] = std::to_string(x[0]) + " " + std::to_string(x[1]) + " " + std::to_string(x[2]);
+          }
+          for (auto [a, b, c] : {std::tuple{0, 1, 3}, std::tuple{0, 3, 2}})
+            stl += "facet normal 0 0 0\nouter loop\nvertex " + p[a] + "\nvertex " + (inwards ? p[b] : p[c]) +
+                   "\nvertex " + (inwards ? p[c] : p[b]) + "\nendloop\nendfacet\n";
+        }
+    return stl + "endsolid b\n";
+  };
+  for (const Case c : {Case{"box_in", true, 0.0, true}, Case{"box_out", false, 0.0, false},
+                       Case{"box_pit", true, -0.01, false}, Case{"box_hump", true, 0.01, false}}) {
+    std::ofstream(dir + "vis_" + c.name + ".stl") << box_stl(c.inwards, c.dent);
+    const Scene scene = parse_scene(std::string("surfaces:\n  - {name: m, type: mesh, file: vis_") + c.name +
+                                        ".stl}\n", dir + "box.yaml");
     EXPECT_EQ(every_piece_sees_every_other(scene), c.expected) << c.name;
     EXPECT_EQ(nothing_can_block(scene), c.expected) << c.name;
   }
