@@ -280,7 +280,7 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
   for (int i = 0; i < n; ++i) area[i] = layout.patches[i].area;
   // Obstruction: `auto` casts no ray where nothing can stand between two
   // surfaces (and the shaft test would find every pair unobstructed anyway).
-  // nothing_can_block compares every pair of pieces: asked once per run.
+  // nothing_can_block walks a box tree over every piece: asked once per run.
   ComputeReport rep;
   rep.obstruction_possible = !nothing_can_block(scene);
   const bool shadowing = s.obstruction == Obstruction::on ||
