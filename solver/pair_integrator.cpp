@@ -9,6 +9,7 @@
 #include "solver/kernel.h"
 #include "solver/point_set.h"
 #include "solver/point_to_region.h"
+#include "solver/polygon_edge_reach.h"
 #include "solver/polygon_view.h"
 #include "solver/sphere_view.h"
 
@@ -53,6 +54,17 @@ int inner_rule_order(const Region& r, double gap, double rel) {
   const double rho = delta + std::sqrt(1.0 + delta * delta);
   const double ratio = kRuleConstant / rel;
   if (ratio <= 1.0) return 1;
+  return int(std::ceil(std::log(ratio) / (2.0 * std::log(rho))));
+}
+
+// The rule along one direction of physical length `len` whose nearest
+// singularity is `reach` away, to relative accuracy `rel`.
+int order_for_length(double len, double reach, double rel) {
+  if (reach <= 0) return kMaxPartialOrder;
+  const double ratio = kRuleConstant / rel;
+  if (ratio <= 1.0 || len <= 0) return 1;
+  const double delta = 2.0 * reach / len;
+  const double rho = delta + std::sqrt(1.0 + delta * delta);
   return int(std::ceil(std::log(ratio) / (2.0 * std::log(rho))));
 }
 
@@ -337,9 +349,23 @@ struct Recursion {
     const double gap = distance_lower_bound(outer, inner);
     const bool may_split = depth < limits.max_exact_depth && !out_of_evaluations();
     int n = kStartExactOrder;
+    // Where the rule is out of reach: which direction lacks the most.
+    bool rule_wants_u = outer.len_u >= outer.len_v;
     if (gap > 0) {
-      const double rel = budget / magnitude(outer, inner, gap);
-      n = std::clamp(inner_rule_order(outer, gap, rel), 2, kMaxExactOrder + 1);
+      // F(p → polygon) ≤ 1, so the cell's sum is at most its area.
+      const double rel = budget / std::min(magnitude(outer, inner, gap), outer.area);
+      if (side_facing(outer, inner) == Facing::all && side_facing(inner, outer) == Facing::all) {
+        // Nothing clipped: the outer integrand is singular only near the
+        // polygon's edges, not wherever the polygon is near (plates at a
+        // thin gap: the middle of a patch is smooth).
+        const EdgeReach reach = polygon_edge_reach(outer, poly);
+        const int nu = order_for_length(outer.len_u, reach.u, rel);
+        const int nv = order_for_length(outer.len_v, reach.v, rel);
+        n = std::clamp(std::max(nu, nv), 2, kMaxExactOrder + 1);
+        rule_wants_u = nu > nv || (nu == nv && outer.len_u >= outer.len_v);
+      } else {
+        n = std::clamp(inner_rule_order(outer, gap, rel), 2, kMaxExactOrder + 1);
+      }
     }
     Unresolved parts;
     bool have_parts = false;
@@ -380,7 +406,11 @@ struct Recursion {
         c1 = make_region(*outer.shape, outer.sign, x);
         c2 = make_region(*outer.shape, outer.sign, y);
       } else {
-        split_region(outer, c1, c2);
+        ParamBox x = outer.box, y = outer.box;
+        if (rule_wants_u) x.u1 = y.u0 = 0.5 * (x.u0 + x.u1);
+        else x.v1 = y.v0 = 0.5 * (x.v0 + x.v1);
+        c1 = make_region(*outer.shape, outer.sign, x);
+        c2 = make_region(*outer.shape, outer.sign, y);
       }
     } else {
       split_away_from(outer, inner, c1, c2);

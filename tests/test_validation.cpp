@@ -156,9 +156,7 @@ long double coaxial_disks(long double r1, long double r2, long double h) {
 
 TEST(ThinGaps, ParallelSquaresAtGap1e3WithFinePatchGrids) {
   // gap/size 1e-3 (the issue's thin gap), 6 × 6 patches each (rotated
-  // against each other): each near patch pair within its budget. (With
-  // 2 × 2 patches the pairs reach their work cap and miss 1e-6 — honestly
-  // flagged, still open: docs/accuracy.md.)
+  // against each other): each near patch pair within its budget.
   const ViewFactorResult r = solve(R"(
 surfaces:
   - {name: lower, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], patches: [6, 6]}
@@ -172,6 +170,33 @@ surfaces:
   const long double a = 1.0L / 6;
   EXPECT_NEAR(r.view_factors(0, 36), double(parallel_rectangles(a, a, 1e-3L)), 1e-6);
 }
+
+// Few patches at gap/size 1e-3: patches of a plate sit edge to edge, so an
+// outer point over one patch is 1e-3 from the edges of the patch above it
+// and of its neighbours. (The order rule once took the gap for the distance
+// to the integrand's singularity everywhere and hit the work cap: 2.4e-4 off.)
+void expect_thin_plates(int patches) {
+  const std::string grid = std::to_string(patches);
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: lower, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], patches: [)" +
+                                       grid + ", " + grid + R"(]}
+  - {name: upper, type: rectangle, origin: [0, 0, 0.001], u: [0, 1, 0], v: [1, 0, 0], patches: [)" +
+                                       grid + ", " + grid + R"(]}
+)",
+                                   1e-6);
+  expect_sane(r);
+  expect_surface(r, 0, 1, parallel_rectangles(1, 1, 1e-3L), 1e-6);
+  // The corner patches, one right above the other.
+  const long double a = 1.0L / patches;
+  const int64_t corner = int64_t(patches) * patches;
+  const double exact = double(parallel_rectangles(a, a, 1e-3L));
+  EXPECT_NEAR(r.view_factors(0, corner), exact, 1e-6);
+  EXPECT_GE(r.error_estimates(0, corner), std::abs(r.view_factors(0, corner) - exact));
+}
+
+TEST(ThinGaps, ParallelSquaresAtGap1e3With2x2Patches) { expect_thin_plates(2); }
+TEST(ThinGaps, ParallelSquaresAtGap1e3With4x4Patches) { expect_thin_plates(4); }
 
 TEST(ThinGaps, CoaxialDisksAtGap1e3WithFinePatchGrids) {
   const ViewFactorResult r = solve(R"(
