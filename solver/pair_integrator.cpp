@@ -197,7 +197,7 @@ void split_away_from(const Region& r, const Region& other, Region& c1, Region& c
 
 // What the contour inner integral covers: all of the inner region, all of it
 // with the outer cell part of it (self-view), or its part facing each point.
-enum class Inner { whole, self, facing_part, whole_sphere };
+enum class Inner { whole, self, facing_part, whole_sphere, clipped_sphere };
 
 // How much of a tensor Gauss sum's unresolved part lies along u and along
 // v: the last two Legendre coefficients of the integrand along each
@@ -256,13 +256,16 @@ double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, i
 
 // Outer Gauss over `outer`, the contour integral over `inner`; `parts`, if
 // given, gets where the sum is unresolved.
+// `kinked`, if given, is set when the outer points see a clipped sphere in
+// different cases (whole, part, none): the outer integrand has a kink inside.
 double contour_pair(const Region& outer, const Region& inner, Inner kind, int order, double budget,
-                    int64_t& evals, Unresolved* parts = nullptr) {
+                    int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr) {
   PointSet pts;
   sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
   // Each point's inner value to a share of the budget, spread by weight.
   const double per_area = kContourInnerShare * budget / std::max(outer.area, 1e-300);
   std::vector<double> terms(pts.size());
+  int cases_seen = 0;  // bit per SphereInView
   for (int k = 0; k < pts.size(); ++k) {
     const Vec3 m(pts.nx[k], pts.ny[k], pts.nz[k]);
     const Vec3 p(pts.x[k], pts.y[k], pts.z[k]);
@@ -274,11 +277,19 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
         terms[k] = point_to_whole_sphere(p, m, inner);
         ++evals;
         break;
+      case Inner::clipped_sphere: {
+        SphereInView in_view;
+        terms[k] = point_to_clipped_sphere(p, m, inner, &in_view);
+        cases_seen |= 1 << int(in_view);
+        ++evals;
+        break;
+      }
       default:
         terms[k] = point_to_region_contour(p, m, inner, kind == Inner::self, per_area * m.norm(), evals);
     }
   }
   if (parts) *parts = unresolved_parts(terms, order);
+  if (kinked) *kinked = cases_seen != 0 && (cases_seen & (cases_seen - 1)) != 0;
   double sum = 0.0;
   for (double t : terms) sum += t;
   return sum;
@@ -436,11 +447,16 @@ struct Recursion {
     // order (capped) before splitting.
     PairEstimate e;
     Unresolved parts;
+    bool kinked = false;
     const double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations);
-    const double hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts);
+    const double hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked);
     work += kContourCost * e.evaluations;
     e.value = hi;
-    e.error = std::abs(hi - lo) + kContourInnerShare * budget;
+    // A kink inside the cell (the tangent plane grazing the sphere's rim
+    // circle: F − F_whole ~ x^(5/2)) makes convergence algebraic and uneven,
+    // so two orders can agree falsely: widen (DESIGN.md §1).
+    const double safety = kinked ? 4.0 : 1.0;
+    e.error = safety * std::abs(hi - lo) + kContourInnerShare * budget;
     if (e.error <= budget || !may_split) {
       e.hard = e.error > budget;
       total.add(e);
@@ -499,6 +515,12 @@ struct Recursion {
         // exact over the facing part.
         if (ab && facing_part_is_phi_interval(b)) return void(run_contour(a, b, Inner::facing_part, budget, 0));
         if (ba && facing_part_is_phi_interval(a)) return void(run_contour(b, a, Inner::facing_part, budget, 0));
+        // A whole sphere partly behind the other side's tangent planes
+        // (two spheres side by side): its clipped view is exact too.
+        if (is_whole_sphere_outside(b) && outside_ball(a, b))
+          return void(run_contour(a, b, Inner::clipped_sphere, budget, 0));
+        if (is_whole_sphere_outside(a) && outside_ball(b, a))
+          return void(run_contour(b, a, Inner::clipped_sphere, budget, 0));
       }
     }
     // Near or partly back-facing planar pairs with a polygon side: its inner

@@ -20,4 +20,34 @@ double point_to_whole_sphere(const Vec3& p, const Vec3& m, const Region& q) {
   return body.radius * body.radius * m.dot(r) / (d2 * std::sqrt(d2));
 }
 
+double point_to_clipped_sphere(const Vec3& p, const Vec3& m, const Region& q, SphereInView* in_view) {
+  const ConvexBody body = q.shape->enclosing_body();
+  const Vec3 r = body.center - p;
+  const double d = r.norm(), R = body.radius, mn = m.norm();
+  auto result = [&](SphereInView v, double f) {
+    if (in_view) *in_view = v;
+    return f;
+  };
+  if (d <= R || mn == 0) return result(SphereInView::none, 0.0);
+  const double sa = R / d, ca = std::sqrt((d - R) * (d + R)) / d;
+  const Vec3 a = r / d, mh = m / mn;
+  const double cp = mh.dot(a), sp = mh.cross(a).norm();
+  // cos t0 · sin α sin φ = −cos α cos φ; compare without dividing.
+  const double lhs = -ca * cp, scale = sa * sp;
+  if (lhs <= -scale) return result(SphereInView::whole, mn * sa * sa * cp);
+  if (lhs >= scale) return result(SphereInView::none, 0.0);
+  const double c0 = lhs / scale;
+  const double t0 = std::acos(c0), st = std::sqrt((1 - c0) * (1 + c0));
+  const double f = (sa * sa * cp * t0 - sa * ca * sp * st + std::asin(sa * st)) * std::numbers::inv_pi;
+  return result(SphereInView::part, mn * std::max(f, 0.0));
+}
+
+bool outside_ball(const Region& r, const Region& q) {
+  const ConvexBody body = q.shape->enclosing_body();
+  const double R = body.radius * (1 + 1e-12);
+  if ((r.center - body.center).norm() - r.radius > R) return true;
+  const Vec3 gap = (r.aabb.lo - body.center).cwiseMax(body.center - r.aabb.hi).cwiseMax(0.0);
+  return gap.norm() > R;
+}
+
 }  // namespace vfs

@@ -29,9 +29,9 @@ std::vector<std::string> scenes(const std::set<std::string>& leave_out = {}) {
 // are in `vfsolve validate` (docs/accuracy.md).
 const std::set<std::string> kSlow = {"cases/sphere_to_cube_face.yaml", "cases/conc_cyl_inner_to_outer.yaml",
                                      "cases/conc_cyl_outer_to_outer.yaml"};
-// Two whole spheres partly behind each other's tangent planes: certified to
-// about 1e-6 only in this version (docs/accuracy.md).
-const std::set<std::string> kTo1e6Only = {"cases/sphere_sphere_equal_s3.yaml"};
+// Cases certified to about 1e-6 only (none now: two whole spheres partly
+// behind each other's tangent planes have their exact clipped view).
+const std::set<std::string> kTo1e6Only = {};
 
 void expect_within(const std::string& scene, double tol, int refine = 1) {
   const auto checks = load_checks(default_validation_dir());
