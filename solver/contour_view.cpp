@@ -131,6 +131,11 @@ double point_to_region_contour(const Vec3& p, const Vec3& m, const Region& q, bo
   return value;
 }
 
+double contour_segment(const Shape& shape, double u0, double v0, double du, double dv, const Vec3& p,
+                       const Vec3& m, double tol, int64_t& evaluations) {
+  return edge_integral(Edge{&shape, u0, v0, du, dv, &p, &m}, tol, evaluations);
+}
+
 bool facing_part_is_phi_interval(const Region& q) {
   const ConvexBody body = q.shape->enclosing_body();
   return body.kind == ConvexBody::Kind::cone && q.sign * body.outward_sign > 0;

@@ -21,6 +21,12 @@ namespace vfs {
 double point_to_region_contour(const Vec3& p, const Vec3& m, const Region& q, bool p_on_q,
                                double tol, int64_t& evaluations);
 
+// ∫ m·(R × dR)/|R|² along the straight parameter segment from (u0, v0) to
+// (u0 + du, v0 + dv) of `shape`, R = x − p, to the absolute tolerance `tol`
+// (graded towards the segment's point nearest p, like every box edge above).
+double contour_segment(const Shape& shape, double u0, double v0, double du, double dv, const Vec3& p,
+                       const Vec3& m, double tol, int64_t& evaluations);
+
 // Whether q's own cosine changes sign only along its generators (lines
 // φ = const): the outside of a cylinder or cone. Then the part of q facing
 // any point is a φ-interval of its box (two at most), found exactly.

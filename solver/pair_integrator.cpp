@@ -11,6 +11,7 @@
 #include "solver/point_to_region.h"
 #include "solver/polygon_edge_reach.h"
 #include "solver/polygon_view.h"
+#include "solver/sphere_patch_view.h"
 #include "solver/sphere_view.h"
 
 namespace vfs {
@@ -197,7 +198,7 @@ void split_away_from(const Region& r, const Region& other, Region& c1, Region& c
 
 // What the contour inner integral covers: all of the inner region, all of it
 // with the outer cell part of it (self-view), or its part facing each point.
-enum class Inner { whole, self, facing_part, whole_sphere, clipped_sphere };
+enum class Inner { whole, self, facing_part, whole_sphere, clipped_sphere, sphere_piece };
 
 // How much of a tensor Gauss sum's unresolved part lies along u and along
 // v: the last two Legendre coefficients of the integrand along each
@@ -266,6 +267,8 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
   const double per_area = kContourInnerShare * budget / std::max(outer.area, 1e-300);
   std::vector<double> terms(pts.size());
   int cases_seen = 0;  // bit per SphereInView
+  int first_layout = -1;
+  bool layouts_differ = false;
   for (int k = 0; k < pts.size(); ++k) {
     const Vec3 m(pts.nx[k], pts.ny[k], pts.nz[k]);
     const Vec3 p(pts.x[k], pts.y[k], pts.z[k]);
@@ -284,12 +287,19 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
         ++evals;
         break;
       }
+      case Inner::sphere_piece: {
+        int layout;
+        terms[k] = point_to_sphere_piece(p, m, inner, per_area * m.norm(), evals, &layout);
+        if (first_layout < 0) first_layout = layout;
+        layouts_differ = layouts_differ || layout != first_layout;
+        break;
+      }
       default:
         terms[k] = point_to_region_contour(p, m, inner, kind == Inner::self, per_area * m.norm(), evals);
     }
   }
   if (parts) *parts = unresolved_parts(terms, order);
-  if (kinked) *kinked = cases_seen != 0 && (cases_seen & (cases_seen - 1)) != 0;
+  if (kinked) *kinked = (cases_seen & (cases_seen - 1)) != 0 || layouts_differ;
   double sum = 0.0;
   for (double t : terms) sum += t;
   return sum;
@@ -517,6 +527,12 @@ struct Recursion {
         if (ba && facing_part_is_phi_interval(a)) return void(run_contour(b, a, Inner::facing_part, budget, 0));
         // A whole sphere partly behind the other side's tangent planes
         // (two spheres side by side): its clipped view is exact too.
+        // A piece of a sphere in front of every tangent plane of the other
+        // side but not all facing its points (a refined sphere over a plate).
+        if (ab && is_sphere_piece_outside(b) && outside_ball(a, b))
+          return void(run_contour(a, b, Inner::sphere_piece, budget, 0));
+        if (ba && is_sphere_piece_outside(a) && outside_ball(b, a))
+          return void(run_contour(b, a, Inner::sphere_piece, budget, 0));
         if (is_whole_sphere_outside(b) && outside_ball(a, b))
           return void(run_contour(a, b, Inner::clipped_sphere, budget, 0));
         if (is_whole_sphere_outside(a) && outside_ball(b, a))

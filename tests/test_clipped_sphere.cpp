@@ -15,6 +15,8 @@
 #include "io/scene.h"
 #include "solver/compute.h"
 #include "solver/region.h"
+#include "solver/gauss_legendre.h"
+#include "solver/sphere_patch_view.h"
 #include "solver/sphere_view.h"
 
 namespace vfs {
@@ -124,6 +126,54 @@ surfaces:
     EXPECT_GE(est, std::abs(f - fs[k])) << i << " -> " << j << ": estimate below the actual error";
     EXPECT_LE(est, tol) << i << " -> " << j << ": not certified";
   }
+}
+
+// A sphere's pieces seen from a point whose tangent plane has the whole
+// sphere in front but which faces only part of each piece: the pieces sum to
+// the whole sphere's closed form, and one piece matches brute-force
+// quadrature of the kernel over it.
+TEST(SpherePiece, PiecesSumToTheWholeSphereAndMatchQuadrature) {
+  const Sphere s(Vec3(0.2, -0.1, 0.3), make_frame(Vec3(0.3, 0.5, 0.8), Vec3(1, 0, 0)), 0.7, 0,
+                 std::numbers::pi, 0, 2 * std::numbers::pi);
+  const Region whole = make_region(s, 1.0, s.domain());
+  const Vec3 p(0.9, 0.4, -1.6);
+  const Vec3 m = 1.5 * Vec3(-0.3, 0.1, 1.0).normalized();
+  const double exact = point_to_whole_sphere(p, m, whole);
+  const int nt = 3, np = 4;
+  double sum = 0;
+  int64_t evals = 0;
+  for (int i = 0; i < nt; ++i)
+    for (int j = 0; j < np; ++j) {
+      const ParamBox box{i * std::numbers::pi / nt, (i + 1) * std::numbers::pi / nt,
+                         j * 2 * std::numbers::pi / np, (j + 1) * 2 * std::numbers::pi / np};
+      const Region piece = make_region(s, 1.0, box);
+      ASSERT_TRUE(is_sphere_piece_outside(piece));
+      const double f = point_to_sphere_piece(p, m, piece, 1e-15, evals);
+      ASSERT_TRUE(std::isfinite(f));
+      EXPECT_GE(f, 0.0);
+      EXPECT_LE(f, m.norm());
+      sum += f;
+      // Brute force: 64 × 64 cells of 6 × 6 Gauss points (the kernel has a
+      // kink along the silhouette: algebraic, ~1e-9 here).
+      const GaussRule& g = gauss_legendre(6);
+      const int cells = 64;
+      double brute = 0;
+      for (int a = 0; a < cells; ++a)
+        for (int b = 0; b < cells; ++b)
+          for (int k = 0; k < 6; ++k)
+            for (int l = 0; l < 6; ++l) {
+              const double u = box.u0 + (a + g.x[k]) * box.du() / cells;
+              const double v = box.v0 + (b + g.x[l]) * box.dv() / cells;
+              const SurfacePoint x = s.eval(u, v);
+              const Vec3 n = x.xu.cross(x.xv), r = x.x - p;
+              const double r2 = r.squaredNorm();
+              brute += g.w[k] * g.w[l] * std::max(0.0, m.dot(r)) * std::max(0.0, -n.dot(r)) /
+                       (std::numbers::pi * r2 * r2);
+            }
+      brute *= box.du() * box.dv() / (cells * cells);
+      EXPECT_NEAR(f, brute, 1e-7) << "piece " << i << ", " << j;
+    }
+  EXPECT_NEAR(sum, exact, 1e-13);
 }
 
 }  // namespace

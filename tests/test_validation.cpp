@@ -87,7 +87,8 @@ const std::vector<std::string> kRefinedFast = {
     "cases/perp_offset_vertical.yaml", "cases/coax_squares_1_2_h1.yaml",  "cases/disk_disk_1_2_h1.yaml",
     "cases/disk_to_annulus.yaml",      "cases/tetra_face_to_face.yaml",   "cases/hemisphere_to_base.yaml",
     "cases/hemisphere_to_itself.yaml", "cases/derived_cube_3x3.yaml",     "cases/cyl_base_to_base.yaml",
-    "cases/cyl_base_to_lateral.yaml",  "cases/cyl_lateral_to_base.yaml", "cases/cyl_lateral_to_lateral.yaml"};
+    "cases/cyl_base_to_lateral.yaml",  "cases/cyl_lateral_to_base.yaml", "cases/cyl_lateral_to_lateral.yaml",
+    "cases/sphere_to_disk_coaxial.yaml", "cases/sphere_to_square_centered_seed.yaml"};
 // The closed cylinder (touching rims, concave neighbours) also at 1e-8 and × 3.
 const std::vector<std::string> kClosedCylinder = {"cases/cyl_base_to_lateral.yaml",
                                                   "cases/cyl_lateral_to_lateral.yaml"};

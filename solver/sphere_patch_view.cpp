@@ -1,0 +1,145 @@
+#include "solver/sphere_patch_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "geometry/sphere.h"
+#include "solver/contour_view.h"
+
+namespace vfs {
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// Roots in [0, 2π) of A cos w + B sin w = C.
+void trig_roots(double A, double B, double C, std::vector<double>& out) {
+  const double r = std::hypot(A, B);
+  if (!(r > 0) || std::abs(C) > r) return;
+  const double psi = std::atan2(B, A), alpha = std::acos(std::clamp(C / r, -1.0, 1.0));
+  for (double w : {psi - alpha, psi + alpha}) {
+    w = std::fmod(w, kTwoPi);
+    if (w < 0) w += kTwoPi;
+    out.push_back(w);
+  }
+}
+
+// Sub-intervals of [w0, w1] where g(w) = A cos w + B sin w + C > 0, from
+// three values of g (g is of that form along a latitude or a meridian).
+template <class G>
+std::vector<std::pair<double, double>> positive_parts(G g, double w0, double w1) {
+  const double g0 = g(0.0), g1 = g(0.5 * std::numbers::pi), g2 = g(std::numbers::pi);
+  const double C = 0.5 * (g0 + g2), A = 0.5 * (g0 - g2), B = g1 - C;
+  std::vector<double> cuts{w0, w1};
+  std::vector<double> roots;
+  trig_roots(A, B, -C, roots);
+  for (double w : roots)
+    for (double k = std::floor((w0 - w) / kTwoPi); w + k * kTwoPi < w1; ++k)
+      if (w + k * kTwoPi > w0) cuts.push_back(w + k * kTwoPi);
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<std::pair<double, double>> out;
+  for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
+    if (cuts[k + 1] > cuts[k] && A * std::cos(mid) + B * std::sin(mid) + C > 0)
+      out.push_back({cuts[k], cuts[k + 1]});
+  }
+  return out;
+}
+
+}  // namespace
+
+bool is_sphere_piece_outside(const Region& q) {
+  if (!dynamic_cast<const Sphere*>(q.shape)) return false;
+  const ConvexBody body = q.shape->enclosing_body();
+  return q.sign * body.outward_sign > 0;
+}
+
+double point_to_sphere_piece(const Vec3& p, const Vec3& m, const Region& q, double tol,
+                             int64_t& evaluations, int* layout) {
+  const ConvexBody body = q.shape->enclosing_body();
+  const Vec3& c = body.center;
+  const double R = body.radius;
+  const ParamBox& b = q.box;
+  // The sphere's frame, from its own map.
+  const Vec3 ax = (q.shape->eval(0, 0).x - c) / R;
+  const Vec3 e1 = (q.shape->eval(0.5 * std::numbers::pi, 0).x - c) / R;
+  const Vec3 e2 = (q.shape->eval(0.5 * std::numbers::pi, 0.5 * std::numbers::pi).x - c) / R;
+  evaluations += 3;
+  const Vec3 pc = p - c;
+  const double d2 = pc.squaredNorm(), d = std::sqrt(d2);
+  // Facing p: (x − c)·(p − c) > R².
+  const auto facing = [&](const Vec3& x) { return (x - c).dot(pc) - R * R; };
+  // Box edges, counter-clockwise in (θ, φ), each over its facing intervals.
+  struct Side { double u0, v0, du, dv; bool along_phi; };
+  const Side sides[4] = {{b.u0, b.v0, b.du(), 0, false},
+                         {b.u1, b.v0, 0, b.dv(), true},
+                         {b.u1, b.v1, -b.du(), 0, false},
+                         {b.u0, b.v1, 0, -b.dv(), true}};
+  const double edge_tol = 0.125 * kTwoPi * tol;
+  double sum = 0;
+  int pieces = 0;
+  for (const Side& s : sides) {
+    const double w0 = s.along_phi ? std::min(s.v0, s.v0 + s.dv) : std::min(s.u0, s.u0 + s.du);
+    const double w1 = s.along_phi ? std::max(s.v0, s.v0 + s.dv) : std::max(s.u0, s.u0 + s.du);
+    const auto g = [&](double w) {
+      return facing(s.along_phi ? q.shape->eval(s.u0, w).x : q.shape->eval(w, s.v0).x);
+    };
+    evaluations += 3;
+    for (const auto& [lo, hi] : positive_parts(g, w0, w1)) {
+      ++pieces;
+      // Same direction as the whole side.
+      if (s.along_phi) {
+        const double a = s.dv > 0 ? lo : hi;
+        sum += contour_segment(*q.shape, s.u0, a, 0, s.dv > 0 ? hi - lo : lo - hi, p, m, edge_tol, evaluations);
+      } else {
+        const double a = s.du > 0 ? lo : hi;
+        sum += contour_segment(*q.shape, a, s.v0, s.du > 0 ? hi - lo : lo - hi, 0, p, m, edge_tol, evaluations);
+      }
+    }
+  }
+  // The silhouette circle y(t) = c + (R²/d²) (p − c) + ρ (cos t f1 + sin t f2),
+  // ρ = R √(d² − R²)/d, (f1, f2, a) right-handed with a = (c − p)/d.
+  const Vec3 a = -pc / d;
+  const Vec3 f1 = (std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(a).normalized();
+  const Vec3 f2 = a.cross(f1);
+  const double L2 = d2 - R * R, rho = R * std::sqrt(L2) / d, h = L2 / d;
+  const Vec3 q0 = c + (R * R / d2) * pc;  // the circle's centre
+  std::vector<double> cuts{0.0, kTwoPi};
+  const Vec3 q0c = q0 - c;
+  // Where it crosses the box's latitudes θ = u0, u1 and meridian planes φ = v0, v1.
+  for (double th : {b.u0, b.u1}) trig_roots(rho * ax.dot(f1), rho * ax.dot(f2), R * std::cos(th) - ax.dot(q0c), cuts);
+  for (double ph : {b.v0, b.v1}) {
+    const Vec3 w = -std::sin(ph) * e1 + std::cos(ph) * e2;
+    trig_roots(rho * w.dot(f1), rho * w.dot(f2), -w.dot(q0c), cuts);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  const auto inside_box = [&](double t) {
+    const Vec3 y = q0c + rho * (std::cos(t) * f1 + std::sin(t) * f2);
+    const double th = std::acos(std::clamp(ax.dot(y) / R, -1.0, 1.0));
+    double ph = std::atan2(e2.dot(y), e1.dot(y));
+    ph = b.v0 + std::fmod(std::fmod(ph - b.v0, kTwoPi) + kTwoPi, kTwoPi);
+    return th >= b.u0 && th <= b.u1 && ph <= b.v1;
+  };
+  // ∫ m·(R × dR)/|R|² over t ∈ [t1, t2], increasing t:
+  // (ρ/L²)[ρ (m·a)(t2 − t1) − h (m·f1 (sin t2 − sin t1) − m·f2 (cos t2 − cos t1))].
+  const double ma = m.dot(a), m1 = m.dot(f1), m2 = m.dot(f2);
+  double arc = 0;
+  int arcs = 0;
+  for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double t1 = cuts[k], t2 = cuts[k + 1];
+    if (!(t2 > t1) || !inside_box(0.5 * (t1 + t2))) continue;
+    ++arcs;
+    arc += (rho / L2) *
+           (rho * ma * (t2 - t1) - h * (m1 * (std::sin(t2) - std::sin(t1)) - m2 * (std::cos(t2) - std::cos(t1))));
+  }
+  evaluations += int64_t(cuts.size());
+  // Counter-clockwise in (θ, φ) is counter-clockwise about x_θ × x_φ =
+  // outward_sign · outward, and outward on the cap facing p is −a: the arc
+  // runs towards decreasing t when outward_sign = +1.
+  sum += -body.outward_sign * arc;
+  if (layout) *layout = arcs * 16 + pieces;
+  return std::max(0.0, -q.sign * sum / kTwoPi);
+}
+
+}  // namespace vfs
