@@ -527,16 +527,17 @@ struct Recursion {
         if (ba && facing_part_is_phi_interval(a)) return void(run_contour(b, a, Inner::facing_part, budget, 0));
         // A whole sphere partly behind the other side's tangent planes
         // (two spheres side by side): its clipped view is exact too.
-        // A piece of a sphere in front of every tangent plane of the other
-        // side but not all facing its points (a refined sphere over a plate).
-        if (ab && is_sphere_piece_outside(b) && outside_ball(a, b))
-          return void(run_contour(a, b, Inner::sphere_piece, budget, 0));
-        if (ba && is_sphere_piece_outside(a) && outside_ball(b, a))
-          return void(run_contour(b, a, Inner::sphere_piece, budget, 0));
         if (is_whole_sphere_outside(b) && outside_ball(a, b))
           return void(run_contour(a, b, Inner::clipped_sphere, budget, 0));
         if (is_whole_sphere_outside(a) && outside_ball(b, a))
           return void(run_contour(b, a, Inner::clipped_sphere, budget, 0));
+        // A piece of a sphere not all facing the other side's points, or
+        // partly behind their tangent planes (a refined sphere over a plate,
+        // or beside another sphere): the part each point sees is exact too.
+        if (is_sphere_piece_outside(b) && outside_ball(a, b))
+          return void(run_contour(a, b, Inner::sphere_piece, budget, 0));
+        if (is_sphere_piece_outside(a) && outside_ball(b, a))
+          return void(run_contour(b, a, Inner::sphere_piece, budget, 0));
       }
     }
     // Near or partly back-facing planar pairs with a polygon side: its inner

@@ -132,13 +132,13 @@ surfaces:
 // sphere in front but which faces only part of each piece: the pieces sum to
 // the whole sphere's closed form, and one piece matches brute-force
 // quadrature of the kernel over it.
-TEST(SpherePiece, PiecesSumToTheWholeSphereAndMatchQuadrature) {
+void expect_pieces_match(const Vec3& p, const Vec3& m) {
   const Sphere s(Vec3(0.2, -0.1, 0.3), make_frame(Vec3(0.3, 0.5, 0.8), Vec3(1, 0, 0)), 0.7, 0,
                  std::numbers::pi, 0, 2 * std::numbers::pi);
   const Region whole = make_region(s, 1.0, s.domain());
-  const Vec3 p(0.9, 0.4, -1.6);
-  const Vec3 m = 1.5 * Vec3(-0.3, 0.1, 1.0).normalized();
-  const double exact = point_to_whole_sphere(p, m, whole);
+  // The whole sphere's clipped view (checked against direction-space
+  // quadrature above).
+  const double exact = point_to_clipped_sphere(p, m, whole);
   const int nt = 3, np = 4;
   double sum = 0;
   int64_t evals = 0;
@@ -174,6 +174,18 @@ TEST(SpherePiece, PiecesSumToTheWholeSphereAndMatchQuadrature) {
       EXPECT_NEAR(f, brute, 1e-7) << "piece " << i << ", " << j;
     }
   EXPECT_NEAR(sum, exact, 1e-13);
+}
+
+TEST(SpherePiece, PiecesSumToTheWholeSphereAndMatchQuadrature) {
+  // The whole sphere in front of p's tangent plane, partly facing each piece.
+  expect_pieces_match(Vec3(0.9, 0.4, -1.6), 1.5 * Vec3(-0.3, 0.1, 1.0).normalized());
+}
+
+TEST(SpherePiece, PiecesCutByTheTangentPlaneSumAndMatchQuadrature) {
+  // p's tangent plane through the sphere: pieces cut by it, by the
+  // silhouette, or both.
+  expect_pieces_match(Vec3(0.9, 0.4, -1.6), 1.5 * Vec3(1.0, 0.2, 0.3).normalized());
+  expect_pieces_match(Vec3(-1.1, 0.3, 1.2), Vec3(0.1, -0.9, 0.4));
 }
 
 }  // namespace
