@@ -132,6 +132,49 @@ surfaces:
 // sphere in front but which faces only part of each piece: the pieces sum to
 // the whole sphere's closed form, and one piece matches brute-force
 // quadrature of the kernel over it.
+// A plate whose plane cuts a sphere it sees (outside the ball): F(plate →
+// sphere) for the whole sphere and for 2 × 2 sphere patches, against a
+// composite Gauss over the plate of the direction-space quadrature.
+TEST(ClippedSphere, PlateBesideASphereSeesItClipped) {
+  // Reference: plate z = 0, x ∈ [1.2, 3], y ∈ [−1, 1]; sphere c = (0, 0, 0.5), R = 1.
+  const GaussRule& g = gauss_legendre(4);
+  const int nx = 16, ny = 8;  // y ∈ [0, 1] by symmetry
+  LD ref = 0;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < 4; ++k)
+        for (int l = 0; l < 4; ++l) {
+          const LD x = 1.2L + (i + LD(g.x[k])) * 1.8L / nx, y = (j + LD(g.x[l])) / ny;
+          const LD rx = -x, ry = -y, rz = 0.5L, d = std::sqrt(rx * rx + ry * ry + rz * rz);
+          ref += LD(g.w[k]) * g.w[l] * direction_space_view(std::asin(1 / d), std::acos(rz / d), 1e-13L);
+        }
+  ref /= nx * ny;  // mean over the half plate = mean over the plate
+  for (const char* grid : {"[1, 1]", "[2, 2]"}) {
+    ComputeOptions opt;
+    opt.solver.tolerance = 1e-8;
+    opt.solver.enforce = Enforce::none;
+    const ViewFactorResult r = compute_view_factors(
+        parse_scene(std::string(R"(
+surfaces:
+  - {name: ball, type: sphere, center: [0, 0, 0.5], axis: [0.3, 0.4, 0.866], radius: 1, ref: [1, 0, 0], patches: )") +
+                        grid + R"(}
+  - {name: plate, type: rectangle, origin: [1.2, -1, 0], u: [1.8, 0, 0], v: [0, 2, 0], patches: [1, 1]}
+)",
+                    "inline.yaml"),
+        opt);
+    const int64_t plate = r.view_factors.rows() - 1;
+    double f = 0, est = 0;
+    for (int64_t j = 0; j < plate; ++j) {
+      ASSERT_TRUE(std::isfinite(r.view_factors(plate, j)));
+      EXPECT_GE(r.view_factors(plate, j), 0.0);
+      EXPECT_LE(r.view_factors(plate, j), 1.0);
+      f += r.view_factors(plate, j), est += r.error_estimates(plate, j);
+    }
+    EXPECT_NEAR(f, double(ref), 1e-8) << grid;
+    EXPECT_GE(est, std::abs(f - double(ref))) << grid << ": estimate below the actual error";
+  }
+}
+
 void expect_pieces_match(const Vec3& p, const Vec3& m) {
   const Sphere s(Vec3(0.2, -0.1, 0.3), make_frame(Vec3(0.3, 0.5, 0.8), Vec3(1, 0, 0)), 0.7, 0,
                  std::numbers::pi, 0, 2 * std::numbers::pi);
