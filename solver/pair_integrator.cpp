@@ -9,7 +9,9 @@
 #include "solver/kernel.h"
 #include "solver/point_set.h"
 #include "solver/point_to_region.h"
+#include "solver/polygon_edge_reach.h"
 #include "solver/polygon_view.h"
+#include "solver/sphere_patch_view.h"
 #include "solver/sphere_view.h"
 
 namespace vfs {
@@ -53,6 +55,17 @@ int inner_rule_order(const Region& r, double gap, double rel) {
   const double rho = delta + std::sqrt(1.0 + delta * delta);
   const double ratio = kRuleConstant / rel;
   if (ratio <= 1.0) return 1;
+  return int(std::ceil(std::log(ratio) / (2.0 * std::log(rho))));
+}
+
+// The rule along one direction of physical length `len` whose nearest
+// singularity is `reach` away, to relative accuracy `rel`.
+int order_for_length(double len, double reach, double rel) {
+  if (reach <= 0) return kMaxPartialOrder;
+  const double ratio = kRuleConstant / rel;
+  if (ratio <= 1.0 || len <= 0) return 1;
+  const double delta = 2.0 * reach / len;
+  const double rho = delta + std::sqrt(1.0 + delta * delta);
   return int(std::ceil(std::log(ratio) / (2.0 * std::log(rho))));
 }
 
@@ -185,7 +198,7 @@ void split_away_from(const Region& r, const Region& other, Region& c1, Region& c
 
 // What the contour inner integral covers: all of the inner region, all of it
 // with the outer cell part of it (self-view), or its part facing each point.
-enum class Inner { whole, self, facing_part, whole_sphere };
+enum class Inner { whole, self, facing_part, whole_sphere, clipped_sphere, sphere_piece };
 
 // How much of a tensor Gauss sum's unresolved part lies along u and along
 // v: the last two Legendre coefficients of the integrand along each
@@ -244,13 +257,18 @@ double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, i
 
 // Outer Gauss over `outer`, the contour integral over `inner`; `parts`, if
 // given, gets where the sum is unresolved.
+// `kinked`, if given, is set when the outer points see a clipped sphere in
+// different cases (whole, part, none): the outer integrand has a kink inside.
 double contour_pair(const Region& outer, const Region& inner, Inner kind, int order, double budget,
-                    int64_t& evals, Unresolved* parts = nullptr) {
+                    int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr) {
   PointSet pts;
   sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
   // Each point's inner value to a share of the budget, spread by weight.
   const double per_area = kContourInnerShare * budget / std::max(outer.area, 1e-300);
   std::vector<double> terms(pts.size());
+  int cases_seen = 0;  // bit per SphereInView
+  int first_layout = -1;
+  bool layouts_differ = false;
   for (int k = 0; k < pts.size(); ++k) {
     const Vec3 m(pts.nx[k], pts.ny[k], pts.nz[k]);
     const Vec3 p(pts.x[k], pts.y[k], pts.z[k]);
@@ -262,11 +280,26 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
         terms[k] = point_to_whole_sphere(p, m, inner);
         ++evals;
         break;
+      case Inner::clipped_sphere: {
+        SphereInView in_view;
+        terms[k] = point_to_clipped_sphere(p, m, inner, &in_view);
+        cases_seen |= 1 << int(in_view);
+        ++evals;
+        break;
+      }
+      case Inner::sphere_piece: {
+        int layout;
+        terms[k] = point_to_sphere_piece(p, m, inner, per_area * m.norm(), evals, &layout);
+        if (first_layout < 0) first_layout = layout;
+        layouts_differ = layouts_differ || layout != first_layout;
+        break;
+      }
       default:
         terms[k] = point_to_region_contour(p, m, inner, kind == Inner::self, per_area * m.norm(), evals);
     }
   }
   if (parts) *parts = unresolved_parts(terms, order);
+  if (kinked) *kinked = (cases_seen & (cases_seen - 1)) != 0 || layouts_differ;
   double sum = 0.0;
   for (double t : terms) sum += t;
   return sum;
@@ -337,9 +370,23 @@ struct Recursion {
     const double gap = distance_lower_bound(outer, inner);
     const bool may_split = depth < limits.max_exact_depth && !out_of_evaluations();
     int n = kStartExactOrder;
+    // Where the rule is out of reach: which direction lacks the most.
+    bool rule_wants_u = outer.len_u >= outer.len_v;
     if (gap > 0) {
-      const double rel = budget / magnitude(outer, inner, gap);
-      n = std::clamp(inner_rule_order(outer, gap, rel), 2, kMaxExactOrder + 1);
+      // F(p → polygon) ≤ 1, so the cell's sum is at most its area.
+      const double rel = budget / std::min(magnitude(outer, inner, gap), outer.area);
+      if (side_facing(outer, inner) == Facing::all && side_facing(inner, outer) == Facing::all) {
+        // Nothing clipped: the outer integrand is singular only near the
+        // polygon's edges, not wherever the polygon is near (plates at a
+        // thin gap: the middle of a patch is smooth).
+        const EdgeReach reach = polygon_edge_reach(outer, poly);
+        const int nu = order_for_length(outer.len_u, reach.u, rel);
+        const int nv = order_for_length(outer.len_v, reach.v, rel);
+        n = std::clamp(std::max(nu, nv), 2, kMaxExactOrder + 1);
+        rule_wants_u = nu > nv || (nu == nv && outer.len_u >= outer.len_v);
+      } else {
+        n = std::clamp(inner_rule_order(outer, gap, rel), 2, kMaxExactOrder + 1);
+      }
     }
     Unresolved parts;
     bool have_parts = false;
@@ -380,7 +427,11 @@ struct Recursion {
         c1 = make_region(*outer.shape, outer.sign, x);
         c2 = make_region(*outer.shape, outer.sign, y);
       } else {
-        split_region(outer, c1, c2);
+        ParamBox x = outer.box, y = outer.box;
+        if (rule_wants_u) x.u1 = y.u0 = 0.5 * (x.u0 + x.u1);
+        else x.v1 = y.v0 = 0.5 * (x.v0 + x.v1);
+        c1 = make_region(*outer.shape, outer.sign, x);
+        c2 = make_region(*outer.shape, outer.sign, y);
       }
     } else {
       split_away_from(outer, inner, c1, c2);
@@ -406,11 +457,16 @@ struct Recursion {
     // order (capped) before splitting.
     PairEstimate e;
     Unresolved parts;
+    bool kinked = false;
     const double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations);
-    const double hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts);
+    const double hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked);
     work += kContourCost * e.evaluations;
     e.value = hi;
-    e.error = std::abs(hi - lo) + kContourInnerShare * budget;
+    // A kink inside the cell (the tangent plane grazing the sphere's rim
+    // circle: F − F_whole ~ x^(5/2)) makes convergence algebraic and uneven,
+    // so two orders can agree falsely: widen (DESIGN.md §1).
+    const double safety = kinked ? 4.0 : 1.0;
+    e.error = safety * std::abs(hi - lo) + kContourInnerShare * budget;
     if (e.error <= budget || !may_split) {
       e.hard = e.error > budget;
       total.add(e);
@@ -469,6 +525,19 @@ struct Recursion {
         // exact over the facing part.
         if (ab && facing_part_is_phi_interval(b)) return void(run_contour(a, b, Inner::facing_part, budget, 0));
         if (ba && facing_part_is_phi_interval(a)) return void(run_contour(b, a, Inner::facing_part, budget, 0));
+        // A whole sphere partly behind the other side's tangent planes
+        // (two spheres side by side): its clipped view is exact too.
+        if (is_whole_sphere_outside(b) && outside_ball(a, b))
+          return void(run_contour(a, b, Inner::clipped_sphere, budget, 0));
+        if (is_whole_sphere_outside(a) && outside_ball(b, a))
+          return void(run_contour(b, a, Inner::clipped_sphere, budget, 0));
+        // A piece of a sphere not all facing the other side's points, or
+        // partly behind their tangent planes (a refined sphere over a plate,
+        // or beside another sphere): the part each point sees is exact too.
+        if (is_sphere_piece_outside(b) && outside_ball(a, b))
+          return void(run_contour(a, b, Inner::sphere_piece, budget, 0));
+        if (is_sphere_piece_outside(a) && outside_ball(b, a))
+          return void(run_contour(b, a, Inner::sphere_piece, budget, 0));
       }
     }
     // Near or partly back-facing planar pairs with a polygon side: its inner
