@@ -42,6 +42,9 @@ double peak_mib() {
   return double(u.ru_maxrss) / 1024.0;  // KiB on Linux
 }
 
+// Peak resident memory when compute_view_factors returned (before the write).
+double compute_peak_mib = 0;
+
 std::string cube_scene(int n, double tol) {
   struct Face { const char *name, *origin, *u, *v; };
   const Face faces[] = {{"floor", "[0, 0, 0]", "[1, 0, 0]", "[0, 1, 0]"},
@@ -75,6 +78,8 @@ void print_common(const std::string& scene, const ViewFactorResult& r, double wa
   const double dense_mib = 8.0 * double(n) * double(n) / (1024.0 * 1024.0);
   fmt::print("  peak memory {:.1f} MiB (dense matrix would be {:.1f} MiB: {:.2f} x)\n", peak_mib(),
              dense_mib, peak_mib() / dense_mib);
+  fmt::print("  peak memory at the end of compute {:.1f} MiB ({:.3f} x)\n", compute_peak_mib,
+             compute_peak_mib / dense_mib);
   fmt::print("  estimated max error {:.3g}, max closure residual {:.3g}, max reciprocity {:.3g}\n",
              r.max_error_estimate, r.max_closure_error, r.max_reciprocity_error);
   fmt::print("  raw max closure residual {:.3g}, closure scaling iterations {}\n",
@@ -93,6 +98,7 @@ ViewFactorResult timed(const vfs::Scene& scene, int threads, const vfs::SolverSe
   ViewFactorResult r = vfs::compute_view_factors(scene, opt);
   wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cpu = cpu_seconds() - c0;
+  compute_peak_mib = peak_mib();
   const auto w0 = std::chrono::steady_clock::now();
   vfs::write_result("/tmp/vfsolve_bench.h5", r);
   write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();

@@ -3,14 +3,19 @@
 #include <algorithm>
 #include <numeric>
 
+#include "solver/huge_pages.h"
+
 namespace vfs {
 
 // Neither array is initialised here: the sink writes every entry of the
 // upper triangle (zeros included) and the mirror every one below, so each
 // page is first touched by the thread that computes its row, in parallel,
-// rather than all of them by one zeroing pass up front.
+// rather than all of them by one zeroing pass up front — in huge pages.
 DenseExchange::DenseExchange(int64_t n)
-    : n_(n), S_(n, n), err_(new float[size_t(n * (n + 1) / 2)]) {}
+    : n_(n), S_(n, n), err_(new float[size_t(n * (n + 1) / 2)]) {
+  advise_huge_pages(S_.data(), size_t(n) * size_t(n) * sizeof(double));
+  advise_huge_pages(err_.get(), size_t(n * (n + 1) / 2) * sizeof(float));
+}
 
 UpperRowSink DenseExchange::sink() {
   return [this](int64_t i, std::span<const UpperEntry> upper) {

@@ -91,6 +91,8 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
   double total = 0;
   for (const Patch& p : layout.patches) total += p.area;
   row_budget_scale_ = total > 0 ? row_tolerance / total : 0;
+  for (int o = 1; o <= kMaxOrder; ++o) run_points_[o - 1] = PatchPoints(o * o, int(n));
+  PointSet sampled;
   for (size_t i = 0; i < n; ++i) {
     const Region& r = layout.patches[i].region;
     PatchData& p = patch_[i];
@@ -98,11 +100,13 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
     p.center = r.center, p.radius = r.radius, p.area = r.area;
     p.h = std::max(r.len_u, r.len_v);
     const int top = p.polynomial_map ? kMaxOrder : kMaxNestedOrder;
-    for (int o = 1; o <= top; ++o) sample_box(*r.shape, r.sign, r.box, o, o, p.points[o - 1]);
-  }
-  for (int o = 1; o <= kMaxOrder; ++o) {
-    run_points_[o - 1] = PatchPoints(o * o, int(n));
-    for (size_t i = 0; i < n; ++i) run_points_[o - 1].set(int(i), patch_[i].points[o - 1]);
+    if (!p.polynomial_map) p.curved = int(curved_points_.size()), curved_points_.emplace_back();
+    for (int o = 1; o <= top; ++o) {
+      PointSet& out = p.polynomial_map ? sampled : curved_points_[p.curved][o - 1];
+      out.clear();
+      sample_box(*r.shape, r.sign, r.box, o, o, out);
+      if (o <= kMaxOrder) run_points_[o - 1].set(int(i), out);
+    }
   }
   surfaces_ = scene.surfaces.size();
   facing_.assign(surfaces_ * surfaces_, SurfaceFacing::per_pair);
@@ -115,6 +119,16 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
       if (ab == Facing::none || ba == Facing::none) facing_[a * surfaces_ + b] = SurfaceFacing::none;
       else if (ab == Facing::all && ba == Facing::all) facing_[a * surfaces_ + b] = SurfaceFacing::all;
     }
+}
+
+const PointSet& FarField::points(int p, int order, PointSet& scratch) const {
+  if (patch_[p].curved >= 0) return curved_points_[patch_[p].curved][order - 1];
+  if (order > kMaxOrder) {
+    scratch.clear();
+    return scratch;
+  }
+  run_points_[order - 1].get(p, scratch);
+  return scratch;
 }
 
 bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimate& out) const {
@@ -140,7 +154,9 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   const double rho2 = rho * rho;
   // The pair's size: its one-point value (cosines included, which the
   // bound A_a A_b / (π d²) leaves out — grazing pairs are much smaller).
-  const double one_point = small_kernel_sum(a.points[0], b.points[0]);
+  // Scratch for the points of polynomial patches (gathered, not stored per patch).
+  thread_local PointSet sa, sb;
+  const double one_point = small_kernel_sum(points(i, 1, sa), points(j, 1, sb));
   const double bound = a.area * b.area / (std::numbers::pi * dc * dc);
   const double magnitude = one_point > 0 ? one_point : bound;
   double predicted = kRuleConstant * magnitude / rho2;
@@ -148,8 +164,9 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   while (predicted > budget && order < kMaxOrder) predicted /= rho2, ++order;
   if (predicted > budget) return false;
   if (curved) {
-    const double lo = order == 1 ? one_point : small_kernel_sum(a.points[order - 1], b.points[order - 1]);
-    const PointSet &pa = a.points[order + 1], &pb = b.points[order + 1];
+    const double lo =
+        order == 1 ? one_point : small_kernel_sum(points(i, order, sa), points(j, order, sb));
+    const PointSet &pa = points(i, order + 2, sa), &pb = points(j, order + 2, sb);
     const double hi = small_kernel_sum(pa, pb);
     if (!(std::abs(hi - lo) + predicted <= budget)) return false;
     out.value = hi;
@@ -159,7 +176,7 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
     out.hard = false;
     return true;
   }
-  const PointSet &pa = a.points[order - 1], &pb = b.points[order - 1];
+  const PointSet &pa = points(i, order, sa), &pb = points(j, order, sb);
   out.value = order == 1 ? one_point : small_kernel_sum(pa, pb);
   out.error = predicted;
   out.evaluations = int64_t(pa.size()) * pb.size() + (order == 1 ? 0 : 1);
@@ -175,7 +192,8 @@ int64_t FarField::sweep(int i, int j0, int j1, double share, Row& row) const {
   if (n <= 0 || !a.polynomial_map) return 0;
   int64_t evals = 0;
   // One-point values of the whole run (needed for the rule's magnitude).
-  far_run_sum(a.points[0], run_points_[0], j0, j1, row.one.data());
+  run_points_[0].get(i, row.a);
+  far_run_sum(row.a, run_points_[0], j0, j1, row.one.data());
   const double area_i = layout_.patches[i].area;
   for (int j = j0; j < j1; ++j) {
     const PatchData& b = patch_[j];
@@ -205,8 +223,10 @@ int64_t FarField::sweep(int i, int j0, int j1, double share, Row& row) const {
     const int order = row.order[s];
     int e = s + 1;
     while (e < n && row.order[e] == order) ++e;
-    if (order > 1)
-      far_run_sum(a.points[order - 1], run_points_[order - 1], j0 + s, j0 + e, row.value.data() + s);
+    if (order > 1) {
+      if (row.a.size() != order * order) run_points_[order - 1].get(i, row.a);
+      far_run_sum(row.a, run_points_[order - 1], j0 + s, j0 + e, row.value.data() + s);
+    }
     s = e;
   }
   return evals;

@@ -41,6 +41,7 @@ class FarField {
     std::vector<int8_t> order;  // per j − j0: the Gauss order used, 0 = not a far pair
     std::vector<double> value, error;
     std::vector<double> one;
+    PointSet a;  // the row patch's points at the order being swept
   };
 
   // `row_tolerance`: what the far pairs of one row may add up to in Σ_j F_ij.
@@ -79,11 +80,19 @@ class FarField {
     double radius = 0;
     double h = 0;        // longest physical side
     double area = 0;     // estimate, as the integrator's magnitude uses
-    // Gauss orders 1..kMaxOrder; curved maps also up to kMaxNestedOrder.
-    std::array<PointSet, kMaxNestedOrder> points;
+    // Index into curved_points_ (curved maps), −1 for a polynomial map,
+    // whose points (orders 1..kMaxOrder) live in run_points_ alone: kept
+    // per patch they cost ~3 KB of small vectors, 30 MB on the cube
+    // 40 × 40, all resident while the dense matrix fills.
+    int curved = -1;
   };
+  // Patch p's order-`order` points: its own (curved) or gathered from
+  // run_points_ into `scratch` (polynomial; empty above kMaxOrder).
+  const PointSet& points(int p, int order, PointSet& scratch) const;
   const PatchLayout& layout_;
   std::vector<PatchData> patch_;
+  // Gauss orders 1..kMaxNestedOrder of each curved patch.
+  std::vector<std::array<PointSet, kMaxNestedOrder>> curved_points_;
   std::array<PatchPoints, kMaxOrder> run_points_;  // every patch, orders 1..kMaxOrder
   std::vector<SurfaceFacing> facing_;
   double row_budget_scale_ = 0;  // row_tolerance / total area

@@ -27,6 +27,16 @@ void PatchPoints::set(int p, const PointSet& s) {
   }
 }
 
+void PatchPoints::get(int p, PointSet& out) const {
+  out.x.resize(q_), out.y.resize(q_), out.z.resize(q_);
+  out.nx.resize(q_), out.ny.resize(q_), out.nz.resize(q_);
+  for (int k = 0; k < q_; ++k) {
+    const size_t at = size_t(k) * stride_ + p;
+    out.x[k] = x[at], out.y[k] = y[at], out.z[k] = z[at];
+    out.nx[k] = nx[at], out.ny[k] = ny[at], out.nz[k] = nz[at];
+  }
+}
+
 // Built for AVX-512, AVX2 and baseline x86-64, chosen at load time; the same
 // machine always runs the same clone (thread-count independence holds).
 [[gnu::target_clones("avx512f", "avx2", "default")]]

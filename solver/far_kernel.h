@@ -23,6 +23,7 @@ class PatchPoints {
   PatchPoints(const PatchPoints&) = delete;
   PatchPoints& operator=(const PatchPoints&) = delete;
   void set(int p, const PointSet& s);  // patch p's q points
+  void get(int p, PointSet& out) const;  // the same points back, exactly
   int q() const { return q_; }
   int stride() const { return stride_; }
   const double *x = nullptr, *y = nullptr, *z = nullptr;  // into data_
