@@ -37,6 +37,22 @@ void PatchPoints::get(int p, PointSet& out) const {
   }
 }
 
+namespace {
+
+// kLanes doubles as one value: a zmm register in the AVX-512 clone, two
+// ymm in the AVX2 one. Written out so the compiler keeps the partial sums
+// and the run's six coordinates in registers (the auto-vectorised loop over
+// a plain array spilled both to the stack every point pair).
+using Lanes = double __attribute__((vector_size(PatchPoints::kLanes * sizeof(double))));
+
+inline Lanes load(const double* p) {
+  Lanes v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+
+}  // namespace
+
 // Built for AVX-512, AVX2 and baseline x86-64, chosen at load time; the same
 // machine always runs the same clone (thread-count independence holds).
 [[gnu::target_clones("avx512f", "avx2", "default")]]
@@ -50,28 +66,18 @@ void far_run_sum(const PointSet& a, const PatchPoints& b, int p0, int p1, double
   const double* __restrict any = a.ny.data();
   const double* __restrict anz = a.nz.data();
   for (int c0 = p0; c0 < p1; c0 += L) {
-    // One vector of partial sums per chunk of patches, kept in registers
-    // over all m × q point pairs.
-    double acc[L] = {};
+    // Lane l sums its m × q point pairs in (k, i) order, whatever the cut.
+    Lanes acc = {};
     for (int k = 0; k < q; ++k) {
       const size_t at = size_t(k) * stride + c0;
-      const double* __restrict bx = b.x + at;
-      const double* __restrict by = b.y + at;
-      const double* __restrict bz = b.z + at;
-      const double* __restrict bnx = b.nx + at;
-      const double* __restrict bny = b.ny + at;
-      const double* __restrict bnz = b.nz + at;
+      const Lanes bx = load(b.x + at), by = load(b.y + at), bz = load(b.z + at);
+      const Lanes bnx = load(b.nx + at), bny = load(b.ny + at), bnz = load(b.nz + at);
       for (int i = 0; i < m; ++i) {
-        const double px = ax[i], py = ay[i], pz = az[i];
-        const double mx = anx[i], my = any[i], mz = anz[i];
-#pragma omp simd
-        for (int l = 0; l < L; ++l) {
-          const double rx = bx[l] - px, ry = by[l] - py, rz = bz[l] - pz;
-          const double r2 = rx * rx + ry * ry + rz * rz;
-          const double ci = mx * rx + my * ry + mz * rz;
-          const double cj = -(bnx[l] * rx + bny[l] * ry + bnz[l] * rz);
-          acc[l] += ci * cj / (r2 * r2);
-        }
+        const Lanes rx = bx - ax[i], ry = by - ay[i], rz = bz - az[i];
+        const Lanes r2 = rx * rx + ry * ry + rz * rz;
+        const Lanes ci = anx[i] * rx + any[i] * ry + anz[i] * rz;
+        const Lanes cj = bnx * rx + bny * ry + bnz * rz;  // −cos at b, times |n_b|
+        acc -= ci * cj / (r2 * r2);
       }
     }
     const int n = p1 - c0 < L ? p1 - c0 : L;
