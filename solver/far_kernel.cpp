@@ -70,6 +70,12 @@ void far_run_sum(const PointSet& a, const PatchPoints& b, int p0, int p1, double
     Lanes acc = {};
     for (int k = 0; k < q; ++k) {
       const size_t at = size_t(k) * stride + c0;
+      // The run is read once per row in 6 q streams (one per coordinate and
+      // point): more than the hardware prefetcher follows.
+      constexpr int kAhead = 2 * L;
+      __builtin_prefetch(b.x + at + kAhead), __builtin_prefetch(b.y + at + kAhead);
+      __builtin_prefetch(b.z + at + kAhead), __builtin_prefetch(b.nx + at + kAhead);
+      __builtin_prefetch(b.ny + at + kAhead), __builtin_prefetch(b.nz + at + kAhead);
       const Lanes bx = load(b.x + at), by = load(b.y + at), bz = load(b.z + at);
       const Lanes bnx = load(b.nx + at), bny = load(b.ny + at), bnz = load(b.nz + at);
       for (int i = 0; i < m; ++i) {
