@@ -160,6 +160,7 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
 
   // Raw row sums and their error estimates, from S without forming F.
   std::vector<double> row = row_sums(S);
+  std::vector<double> s_sums = row;  // Σ_j S_ij: closure scaling's first product
   // One pass over the estimates: their row sums, the worst one, and the
   // surface pairs with an entry above its budget (before dropping adds to them).
   std::vector<double> err_row(n, 0.0);
@@ -190,17 +191,23 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   for (auto [x, y] : hard_pairs)
     rep.hard_surface_pairs.push_back(scene.surfaces[x].name + " — " + scene.surfaces[y].name);
 
-  if (s.drop > 0) drop_small(store, area, s.drop, r);
+  if (s.drop > 0) {
+    drop_small(store, area, s.drop, r);
+    s_sums = row_sums(S);
+  }
+  // S → F, row sums of F in the same pass (with closure scaling: fused).
+  std::vector<double> f_sums;
   if (s.enforce == Enforce::closure && enclosure) {
-    const ClosureScaling c = scale_to_closure(S, area);
+    const ClosureScaling c = closure_view_factors(S, area, s_sums, f_sums);
     rep.scaled = true;
     rep.scaling_iterations = c.iterations;
     rep.scaling_max_relative_change = c.max_relative_change;
+  } else {
+    f_sums = exchange_to_view_factors_summed(S, area);
   }
-  exchange_to_view_factors(S, area);
   const auto& F = S;
-  const std::vector<double> ambient = ambient_factors(F);
-  const Residuals fin = residuals(F, area);
+  const std::vector<double> ambient = ambient_factors(f_sums);
+  const Residuals fin = residuals(F, area, f_sums);
   if (fin.worst_closure_row >= 0) rep.worst_closure_patch = patch_label(scene, layout, fin.worst_closure_row);
   if (fin.worst_reciprocity_row >= 0)
     rep.worst_reciprocity_pair = patch_label(scene, layout, fin.worst_reciprocity_row) + " / " +

@@ -17,13 +17,22 @@ namespace {
 
 // Row-wise passes over S run rows over threads; each row is done in order
 // by one thread, so the results do not depend on the thread count.
+// Returns Σ_j F_ij per row, summed in the same pass.
 template <class M>
-void to_view_factors(M& S, const std::vector<double>& area) {
+std::vector<double> to_view_factors(M& S, const std::vector<double>& area) {
+  std::vector<double> sums(size_t(S.rows()), 0.0);
 #pragma omp parallel for schedule(static)
   for (int64_t i = 0; i < S.rows(); ++i) {
     const double inv = 1.0 / area[i];
-    update_row(S, i, [inv](int64_t, double v) { return v * inv; });
+    double s = 0.0;
+    update_row(S, i, [inv, &s](int64_t, double v) {
+      const double f = v * inv;
+      s += f;
+      return f;
+    });
+    sums[size_t(i)] = s;
   }
+  return sums;
 }
 
 template <class M>
@@ -56,11 +65,14 @@ void note_reciprocity(Residuals& r, const std::vector<double>& area, int64_t i, 
 
 double drop_round_off(double x) { return (x < 0 && x > -1e-12) ? 0.0 : x; }
 
-template <class M>
-std::vector<double> ambient(const M& F) {
-  std::vector<double> a = sums(F);
+std::vector<double> ambient_from(std::vector<double> a) {
   for (double& x : a) x = drop_round_off(1.0 - x);
   return a;
+}
+
+template <class M>
+std::vector<double> ambient(const M& F) {
+  return ambient_from(sums(F));
 }
 
 // S d with rows over threads (each row summed in order: deterministic).
@@ -86,98 +98,145 @@ double worst_row(const Eigen::VectorXd& d, const Eigen::VectorXd& Sd, const std:
   return worst;
 }
 
-// Newton's method on g_i(d) = d_i (S d)_i − A_i. Its Jacobian diag(S d) +
-// diag(d) S is symmetric after dividing row i by d_i, and positive
-// semi-definite (S ≥ 0): each step solves (diag(Sd/d) + S) δ = −g/d by
+// One Newton step on g_i(d) = d_i (S d)_i − A_i from d = 1 (each round of
+// closure() scales S by the step's d and starts again from 1), given
+// S1 = S·1. The Jacobian diag(S d) + diag(d) S is symmetric and positive
+// semi-definite there (S ≥ 0): the step solves (diag(S1) + S) δ = −g by
 // conjugate gradients with the diagonal as preconditioner. Sinkhorn's
 // iteration below halves the error per pass over S (the matrix's small
 // eigenvalues); here a nearly closed S (raw rows within ~1e-8) needs one
 // step of a few CG passes. Rows that see nothing stay out. Every product
 // sums rows in order, every dot product in index order: deterministic.
-// Returns false (d unusable) when it does not converge; `passes` counts the
-// products with S.
+// Returns false (d unusable) when the step leaves d > 0; `passes` counts
+// the products with S.
 template <class M>
-bool newton(const M& S, const std::vector<double>& area, Eigen::VectorXd& d, int& passes) {
+bool newton_step(const M& S, const std::vector<double>& area, const Eigen::VectorXd& S1,
+                 Eigen::VectorXd& d, int& passes) {
   const int64_t n = S.rows();
-  Eigen::VectorXd diag_S(n);
-  for (int64_t i = 0; i < n; ++i) diag_S[i] = S.coeff(i, i);
-  for (int step = 0; step < 8; ++step) {
-    const Eigen::VectorXd Sd = times(S, d);
-    ++passes;
-    if (worst_row(d, Sd, area) < kClosureTarget) return true;
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(n), shift(n), pre(n);
-    for (int64_t i = 0; i < n; ++i) {
-      const bool on = Sd[i] > 0;
-      shift[i] = on ? Sd[i] / d[i] : 0.0;
-      pre[i] = on ? shift[i] + diag_S[i] : 1.0;
-      if (on) b[i] = (area[i] - d[i] * Sd[i]) / d[i];
-    }
-    // CG from x = 0 until the residual is far below what the target needs.
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), r = b, z(n), p(n);
-    for (int64_t i = 0; i < n; ++i) z[i] = r[i] / pre[i];
-    p = z;
-    double rz = r.dot(z);
-    const double stop = 0.05 * kClosureTarget;
-    for (int k = 0; k < 200; ++k) {
-      double worst = 0.0;
-      for (int64_t i = 0; i < n; ++i)
-        if (Sd[i] > 0) worst = std::max(worst, std::abs(r[i]) * d[i] / area[i]);
-      if (worst < stop || rz <= 0) break;
-      Eigen::VectorXd q = times(S, p);
-      ++passes;
-      for (int64_t i = 0; i < n; ++i) q[i] = Sd[i] > 0 ? q[i] + shift[i] * p[i] : 0.0;
-      const double pq = p.dot(q);
-      if (!(pq > 0)) break;
-      const double alpha = rz / pq;
-      x += alpha * p;
-      r -= alpha * q;
-      for (int64_t i = 0; i < n; ++i) z[i] = Sd[i] > 0 ? r[i] / pre[i] : 0.0;
-      const double rz_next = r.dot(z);
-      p = z + (rz_next / rz) * p;
-      rz = rz_next;
-    }
-    d += x;
-    if (!(d.minCoeff() > 0)) return false;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n), pre(n);
+  for (int64_t i = 0; i < n; ++i) {
+    const bool on = S1[i] > 0;
+    pre[i] = on ? S1[i] + S.coeff(i, i) : 1.0;
+    if (on) b[i] = area[i] - S1[i];
   }
-  return false;
+  // CG from x = 0 until the residual is half the target: the check after the
+  // step is read from the pass that applies it, and a miss costs one more round.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), r = b, z(n), p(n);
+  for (int64_t i = 0; i < n; ++i) z[i] = r[i] / pre[i];
+  p = z;
+  double rz = r.dot(z);
+  const double stop = 0.5 * kClosureTarget;
+  for (int k = 0; k < 200; ++k) {
+    double worst = 0.0;
+    for (int64_t i = 0; i < n; ++i)
+      if (S1[i] > 0) worst = std::max(worst, std::abs(r[i]) / area[i]);
+    if (worst < stop || rz <= 0) break;
+    Eigen::VectorXd q = times(S, p);
+    ++passes;
+    for (int64_t i = 0; i < n; ++i) q[i] = S1[i] > 0 ? q[i] + S1[i] * p[i] : 0.0;
+    const double pq = p.dot(q);
+    if (!(pq > 0)) break;
+    const double alpha = rz / pq;
+    x += alpha * p;
+    r -= alpha * q;
+    for (int64_t i = 0; i < n; ++i) z[i] = S1[i] > 0 ? r[i] / pre[i] : 0.0;
+    const double rz_next = r.dot(z);
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+  }
+  d = Eigen::VectorXd::Ones(n) + x;
+  return d.minCoeff() > 0;
 }
 
-// Finds d with d_i (S d)_i = A_i — Newton (above), or if it fails symmetric
-// Sinkhorn–Knopp, d_i ← √(d_i A_i / (S d)_i), which converges for a
-// symmetric non-negative matrix with total support — then S ← D S D.
+// Symmetric Sinkhorn–Knopp, d_i ← √(d_i A_i / (S d)_i), from d = 1 with
+// S1 = S·1: converges for a symmetric non-negative matrix with total
+// support. The fallback when Newton does not converge.
 template <class M>
-ClosureScaling sinkhorn(M& S, const std::vector<double>& area) {
-  const int64_t n = S.rows();
-  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
-  ClosureScaling out;
-  int passes = 0;
-  if (newton(S, area, d, passes)) {
-    out.converged = true;
-    out.iterations = passes - 1;  // products with S after the first check
-  } else {
-    d = Eigen::VectorXd::Ones(n);
-    for (; out.iterations < 100000; ++out.iterations) {
-      const Eigen::VectorXd Sd = times(S, d);
-      if (worst_row(d, Sd, area) < kClosureTarget) {
-        out.converged = true;
-        break;
-      }
-      for (int64_t i = 0; i < n; ++i)
-        if (Sd[i] > 0) d[i] = std::sqrt(d[i] * area[i] / Sd[i]);
-    }
+Eigen::VectorXd sinkhorn_knopp(const M& S, const std::vector<double>& area, Eigen::VectorXd Sd,
+                               int& passes) {
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(S.rows());
+  for (int k = 0; k < 100000 && worst_row(d, Sd, area) >= kClosureTarget; ++k) {
+    for (int64_t i = 0; i < d.size(); ++i)
+      if (Sd[i] > 0) d[i] = std::sqrt(d[i] * area[i] / Sd[i]);
+    Sd = times(S, d);
+    ++passes;
   }
-  // The largest change is a max: the same whatever thread saw which row.
-  double change = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : change)
-  for (int64_t i = 0; i < n; ++i)
+  return d;
+}
+
+// S ← D S D, and when `to_f` also F_ij = S_ij / A_i, in one pass; returns
+// the new row sums (of S, or of F when `to_f`), each row summed in order.
+// `total`: the product of every round's d, for the largest change of any
+// non-zero entry (a max: the same whatever thread saw which row).
+template <class M>
+Eigen::VectorXd apply_scaling(M& S, const std::vector<double>& area, const Eigen::VectorXd& d,
+                              const Eigen::VectorXd& total, bool to_f, double& change) {
+  Eigen::VectorXd sums(S.rows());
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst)
+  for (int64_t i = 0; i < S.rows(); ++i) {
+    const double di = d[i], ti = total[i], inv = to_f ? 1.0 / area[i] : 1.0;
+    double s = 0.0;
     update_row(S, i, [&](int64_t j, double v) {
       if (v == 0) return v;
-      const double f = d[i] * d[j];
-      change = std::max(change, std::abs(f - 1.0));
-      return v * f;
+      worst = std::max(worst, std::abs(ti * total[j] - 1.0));
+      const double out = to_f ? v * (di * d[j]) * inv : v * (di * d[j]);
+      s += out;
+      return out;
     });
-  out.max_relative_change = change;
+    sums[i] = s;
+  }
+  change = worst;
+  return sums;
+}
+
+// Finds d > 0 with d_i (S d)_i = A_i for every row to kClosureTarget and
+// replaces S by D S D — or, when `f_sums` is given, by F = diag(1/A) D S D
+// with Σ_j F_ij in f_sums, the final check being read from that same pass
+// (no product with S just to check). Rounds of one Newton step (or, if
+// Newton fails, Sinkhorn–Knopp) each scale S and start again from d = 1.
+template <class M>
+ClosureScaling closure(M& S, const std::vector<double>& area, Eigen::VectorXd S1,
+                       std::vector<double>* f_sums) {
+  const int64_t n = S.rows();
+  ClosureScaling out;
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+  Eigen::VectorXd total = ones, fs;
+  bool holds_f = false, use_newton = true;
+  for (int round = 0; round < 8; ++round) {
+    if (worst_row(ones, S1, area) < kClosureTarget) {
+      out.converged = true;
+      break;
+    }
+    if (holds_f) {  // rare: one round was not enough; back to S
+#pragma omp parallel for schedule(static)
+      for (int64_t i = 0; i < n; ++i) update_row(S, i, [&](int64_t, double v) { return v * area[i]; });
+      holds_f = false;
+    }
+    Eigen::VectorXd d;
+    if (!(use_newton && newton_step(S, area, S1, d, out.iterations))) {
+      use_newton = false;
+      d = sinkhorn_knopp(S, area, S1, out.iterations);
+    }
+    total = total.cwiseProduct(d);
+    S1 = apply_scaling(S, area, d, total, f_sums != nullptr, out.max_relative_change);
+    ++out.iterations;
+    if (f_sums) {
+      holds_f = true;
+      fs = S1;
+      for (int64_t i = 0; i < n; ++i) S1[i] *= area[i];  // for the check: d_i (S d)_i
+    }
+  }
+  if (f_sums) {
+    if (!holds_f) fs = apply_scaling(S, area, ones, total, true, out.max_relative_change);
+    f_sums->assign(fs.data(), fs.data() + n);
+  }
   return out;
+}
+
+template <class M>
+ClosureScaling sinkhorn(M& S, const std::vector<double>& area) {
+  return closure(S, area, times(S, Eigen::VectorXd::Ones(S.rows())), nullptr);
 }
 
 }  // namespace
@@ -186,13 +245,24 @@ void exchange_to_view_factors(RowMatrix& S, const std::vector<double>& area) { t
 void exchange_to_view_factors(SparseRowMatrix& S, const std::vector<double>& area) {
   to_view_factors(S, area);
 }
+std::vector<double> exchange_to_view_factors_summed(RowMatrix& S, const std::vector<double>& area) {
+  return to_view_factors(S, area);
+}
+std::vector<double> exchange_to_view_factors_summed(SparseRowMatrix& S, const std::vector<double>& area) {
+  return to_view_factors(S, area);
+}
 
 std::vector<double> row_sums(const RowMatrix& M) { return sums(M); }
 std::vector<double> row_sums(const SparseRowMatrix& M) { return sums(M); }
 
 Residuals residuals(const RowMatrix& F, const std::vector<double>& area) {
+  return residuals(F, area, sums(F));
+}
+
+Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
+                    const std::vector<double>& f_sums) {
   Residuals r;
-  note_closure(r, sums(F));
+  note_closure(r, f_sums);
   // Upper triangle against its mirror, in tiles so the mirror is read from
   // cache rather than one row stride per entry. Tile rows go to threads;
   // their worst entries are merged in tile-row order with the same strict
@@ -218,8 +288,13 @@ Residuals residuals(const RowMatrix& F, const std::vector<double>& area) {
 }
 
 Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area) {
+  return residuals(F, area, sums(F));
+}
+
+Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area,
+                    const std::vector<double>& f_sums) {
   Residuals r;
-  note_closure(r, sums(F));
+  note_closure(r, f_sums);
   // Every stored entry against its mirror (binary search in row j): pairs
   // stored on one side only are caught from that side.
   for (int64_t i = 0; i < F.rows(); ++i)
@@ -234,6 +309,7 @@ Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area) {
 
 std::vector<double> ambient_factors(const RowMatrix& F) { return ambient(F); }
 std::vector<double> ambient_factors(const SparseRowMatrix& F) { return ambient(F); }
+std::vector<double> ambient_factors(const std::vector<double>& f_sums) { return ambient_from(f_sums); }
 
 std::vector<double> surface_ambient_factors(const std::vector<double>& ambient,
                                             const std::vector<double>& area,
@@ -249,6 +325,14 @@ std::vector<double> surface_ambient_factors(const std::vector<double>& ambient,
 }
 
 ClosureScaling scale_to_closure(RowMatrix& S, const std::vector<double>& area) { return sinkhorn(S, area); }
+ClosureScaling closure_view_factors(RowMatrix& S, const std::vector<double>& area,
+                                    const std::vector<double>& s_sums, std::vector<double>& f_sums) {
+  return closure(S, area, Eigen::Map<const Eigen::VectorXd>(s_sums.data(), int64_t(s_sums.size())), &f_sums);
+}
+ClosureScaling closure_view_factors(SparseRowMatrix& S, const std::vector<double>& area,
+                                    const std::vector<double>& s_sums, std::vector<double>& f_sums) {
+  return closure(S, area, Eigen::Map<const Eigen::VectorXd>(s_sums.data(), int64_t(s_sums.size())), &f_sums);
+}
 ClosureScaling scale_to_closure(SparseRowMatrix& S, const std::vector<double>& area) {
   return sinkhorn(S, area);
 }

@@ -20,6 +20,9 @@ RowMatrix view_factors_from_exchange(const RowMatrix& S, const std::vector<doubl
 // The same in place (dense or sparse), for matrices too large to copy.
 void exchange_to_view_factors(RowMatrix& S, const std::vector<double>& area);
 void exchange_to_view_factors(SparseRowMatrix& S, const std::vector<double>& area);
+// The same, returning Σ_j F_ij per row, summed in that pass.
+std::vector<double> exchange_to_view_factors_summed(RowMatrix& S, const std::vector<double>& area);
+std::vector<double> exchange_to_view_factors_summed(SparseRowMatrix& S, const std::vector<double>& area);
 
 // Σ_j M_ij per row.
 std::vector<double> row_sums(const RowMatrix& M);
@@ -28,12 +31,18 @@ std::vector<double> row_sums(const SparseRowMatrix& M);
 // Sparse: reciprocity is checked over the stored entries (and their mirrors).
 Residuals residuals(const RowMatrix& F, const std::vector<double>& area);
 Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area);
+// The same with Σ_j F_ij already known (as the passes producing F return it).
+Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
+                    const std::vector<double>& f_sums);
+Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area,
+                    const std::vector<double>& f_sums);
 
 // The share of each row going to the surroundings, 1 − Σ_j F_ij. Negative
 // values are kept (a row summing above 1 is an error to see), except those
 // within 1e-12 of zero, which are round-off and become 0.
 std::vector<double> ambient_factors(const RowMatrix& F);
 std::vector<double> ambient_factors(const SparseRowMatrix& F);
+std::vector<double> ambient_factors(const std::vector<double>& f_sums);  // from Σ_j F_ij
 
 // Area-weighted per surface: Σ_{i in k} A_i a_i / Σ_{i in k} A_i, the patches
 // of surface k being first[k] .. first[k] + count[k] − 1.
@@ -59,5 +68,13 @@ struct ClosureScaling {
 // symmetric and non-negative, and its zeros stay zero.
 ClosureScaling scale_to_closure(RowMatrix& S, const std::vector<double>& area);
 ClosureScaling scale_to_closure(SparseRowMatrix& S, const std::vector<double>& area);
+// Closure scaling and S → F in one: on return S holds F = diag(1/A) D S D
+// and f_sums Σ_j F_ij. `s_sums`: Σ_j S_ij of the S passed in (row_sums), so
+// that no product with S is spent on what is known, and the final check is
+// read from the pass that writes F. `iterations` counts the passes over S.
+ClosureScaling closure_view_factors(RowMatrix& S, const std::vector<double>& area,
+                                    const std::vector<double>& s_sums, std::vector<double>& f_sums);
+ClosureScaling closure_view_factors(SparseRowMatrix& S, const std::vector<double>& area,
+                                    const std::vector<double>& s_sums, std::vector<double>& f_sums);
 
 }  // namespace vfs
