@@ -41,6 +41,10 @@ target_compile_definitions(vfsolve_core PUBLIC
 # The mesh reader is an implementation detail: not part of the installed interface.
 target_link_libraries(vfsolve_core PRIVATE tinyobjloader::tinyobjloader_double)
 target_compile_options(vfsolve_core PRIVATE -Wall -Wextra)
+# The far-field rule loop takes square roots across a run of patches: without
+# errno (never read there) they vectorise instead of calling sqrt per lane.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/solver/far_field.cpp PROPERTIES
+  COMPILE_OPTIONS -fno-math-errno)
 if(VFSOLVE_NATIVE)
   target_compile_options(vfsolve_core PRIVATE -march=native)
 endif()

@@ -108,6 +108,12 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
       if (o <= kMaxOrder) run_points_[o - 1].set(int(i), out);
     }
   }
+  for (RuleArrays& r = rule_; const PatchData& p : patch_) {
+    r.cx.push_back(p.center.x()), r.cy.push_back(p.center.y()), r.cz.push_back(p.center.z());
+    r.radius.push_back(p.radius), r.h.push_back(p.h), r.area.push_back(p.area);
+    r.polynomial_map.push_back(p.polynomial_map ? 1.0 : 0.0);
+  }
+  for (const Patch& p : layout.patches) rule_.patch_area.push_back(p.area);
   surfaces_ = scene.surfaces.size();
   facing_.assign(surfaces_ * surfaces_, SurfaceFacing::per_pair);
   for (size_t a = 0; a < surfaces_; ++a)
@@ -184,39 +190,70 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   return true;
 }
 
+// Built for AVX-512, AVX2 and baseline x86-64 like the kernels (the rule
+// loop below vectorises across the run); the same machine always runs the
+// same clone.
+[[gnu::target_clones("avx512f", "avx2", "default")]]
 int64_t FarField::sweep(int i, int j0, int j1, double share, Row& row) const {
   const int n = j1 - j0;
   row.order.assign(n, 0);
-  row.value.resize(n), row.error.resize(n), row.one.resize(n);
-  const PatchData& a = patch_[i];
-  if (n <= 0 || !a.polynomial_map) return 0;
+  row.value.resize(n), row.error.resize(n), row.one.resize(n), row.orders.resize(n);
+  if (n <= 0 || !patch_[i].polynomial_map) return 0;
   int64_t evals = 0;
   // One-point values of the whole run (needed for the rule's magnitude).
   run_points_[0].get(i, row.a);
   far_run_sum(row.a, run_points_[0], j0, j1, row.one.data());
-  const double area_i = layout_.patches[i].area;
+  // The rule for every pair of the run in one vector loop: no branch, the
+  // order found by three conditional divisions (the bound only falls, so
+  // this is the smallest n with C S̃ ρ^(−2n) ≤ budget), order 0 where the pair
+  // is not far, not certified at kMaxOrder, or has a curved map.
+  const RuleArrays& r = rule_;
+  const double area_i = r.patch_area[i], ax = r.cx[i], ay = r.cy[i], az = r.cz[i];
+  const double ra = r.radius[i], ha = r.h[i], sa = r.area[i];
+  const double* __restrict cx = r.cx.data();
+  const double* __restrict cy = r.cy.data();
+  const double* __restrict cz = r.cz.data();
+  const double* __restrict radius = r.radius.data();
+  const double* __restrict h = r.h.data();
+  const double* __restrict area = r.area.data();
+  const double* __restrict patch_area = r.patch_area.data();
+  const double* __restrict polynomial_map = r.polynomial_map.data();
+  const double row_scale = row_budget_scale_;
+  const double* __restrict one = row.one.data();
+  double* __restrict error = row.error.data();
+  double* __restrict value = row.value.data();
+  double* __restrict orders = row.orders.data();
+#pragma omp simd
   for (int j = j0; j < j1; ++j) {
-    const PatchData& b = patch_[j];
-    if (!b.polynomial_map) continue;
-    const double area_j = layout_.patches[j].area;
+    const double area_j = patch_area[j];
     const double budget =
-        std::min(share * std::min(area_i, area_j), row_budget_scale_ * area_i * area_j);
-    const double dc = (a.center - b.center).norm();
-    const double gap = dc - a.radius - b.radius;
-    const double delta = 2.0 * gap / std::max(a.h, b.h);
-    if (!(delta >= kCertainDelta)) continue;
+        std::min(share * std::min(area_i, area_j), row_scale * area_i * area_j);
+    const double dx = ax - cx[j], dy = ay - cy[j], dz = az - cz[j];
+    const double d2 = dx * dx + dy * dy + dz * dz, dc = std::sqrt(d2);
+    const double gap = dc - ra - radius[j];
+    const double delta = 2.0 * gap / std::max(ha, h[j]);
     const double rho = delta + std::sqrt(1.0 + delta * delta);
-    const double rho2 = rho * rho;
-    const double one_point = row.one[j - j0];
-    const double bound = a.area * b.area / (std::numbers::pi * dc * dc);
-    double predicted = kRuleConstant * (one_point > 0 ? one_point : bound) / rho2;
-    int order = 1;
-    while (predicted > budget && order < kMaxOrder) predicted /= rho2, ++order;
-    if (predicted > budget) continue;
-    row.order[j - j0] = int8_t(order);
-    row.error[j - j0] = predicted;
-    row.value[j - j0] = one_point;
-    evals += order == 1 ? 1 : 1 + int64_t(order) * order * order * order;
+    const double inv_rho2 = 1.0 / (rho * rho);
+    const double one_point = one[j - j0];
+    const double bound = sa * area[j] / (std::numbers::pi * d2);
+    double predicted = kRuleConstant * (one_point > 0 ? one_point : bound) * inv_rho2;
+    static_assert(kMaxOrder == 4, "three steps below: orders 1 to 4");
+    double order = 1;
+    const auto step = [&] {
+      const bool more = predicted > budget;
+      predicted = more ? predicted * inv_rho2 : predicted;
+      order += more ? 1.0 : 0.0;
+    };
+    step(), step(), step();
+    const bool far = (delta >= kCertainDelta) & (predicted <= budget) & (polynomial_map[j] > 0);
+    orders[j - j0] = far ? order : 0.0;
+    error[j - j0] = predicted;
+    value[j - j0] = one_point;
+  }
+  for (int k = 0; k < n; ++k) {
+    const int order = int(orders[k]);
+    row.order[k] = int8_t(order);
+    evals += order == 0 ? 0 : order == 1 ? 1 : 1 + order * order * order * order;
   }
   // Each run of consecutive pairs of one order above 1 in one sweep.
   for (int s = 0; s < n;) {

@@ -41,6 +41,7 @@ class FarField {
     std::vector<int8_t> order;  // per j − j0: the Gauss order used, 0 = not a far pair
     std::vector<double> value, error;
     std::vector<double> one;
+    std::vector<double> orders;  // the rule loop's orders, as doubles (vectorises)
     PointSet a;  // the row patch's points at the order being swept
   };
 
@@ -89,8 +90,15 @@ class FarField {
   // Patch p's order-`order` points: its own (curved) or gathered from
   // run_points_ into `scratch` (polynomial; empty above kMaxOrder).
   const PointSet& points(int p, int order, PointSet& scratch) const;
+  // What the batched rule reads of every patch, as arrays (the sweep's rule
+  // loop vectorises across the run).
+  struct RuleArrays {
+    std::vector<double> cx, cy, cz, radius, h, area, patch_area;
+    std::vector<double> polynomial_map;  // 1 or 0 (a double: the loop stays one width)
+  };
   const PatchLayout& layout_;
   std::vector<PatchData> patch_;
+  RuleArrays rule_;
   // Gauss orders 1..kMaxNestedOrder of each curved patch.
   std::vector<std::array<PointSet, kMaxNestedOrder>> curved_points_;
   std::array<PatchPoints, kMaxOrder> run_points_;  // every patch, orders 1..kMaxOrder

@@ -44,12 +44,9 @@ namespace {
 // and the run's six coordinates in registers (the auto-vectorised loop over
 // a plain array spilled both to the stack every point pair).
 using Lanes = double __attribute__((vector_size(PatchPoints::kLanes * sizeof(double))));
-
-inline Lanes load(const double* p) {
-  Lanes v;
-  __builtin_memcpy(&v, p, sizeof v);
-  return v;
-}
+// The same, at a double's alignment: runs start at any patch.
+using UnalignedLanes = double
+    __attribute__((vector_size(PatchPoints::kLanes * sizeof(double)), aligned(alignof(double))));
 
 }  // namespace
 
@@ -76,8 +73,9 @@ void far_run_sum(const PointSet& a, const PatchPoints& b, int p0, int p1, double
       __builtin_prefetch(b.x + at + kAhead), __builtin_prefetch(b.y + at + kAhead);
       __builtin_prefetch(b.z + at + kAhead), __builtin_prefetch(b.nx + at + kAhead);
       __builtin_prefetch(b.ny + at + kAhead), __builtin_prefetch(b.nz + at + kAhead);
-      const Lanes bx = load(b.x + at), by = load(b.y + at), bz = load(b.z + at);
-      const Lanes bnx = load(b.nx + at), bny = load(b.ny + at), bnz = load(b.nz + at);
+      using V = const UnalignedLanes*;
+      const Lanes bx = *V(b.x + at), by = *V(b.y + at), bz = *V(b.z + at);
+      const Lanes bnx = *V(b.nx + at), bny = *V(b.ny + at), bnz = *V(b.nz + at);
       for (int i = 0; i < m; ++i) {
         const Lanes rx = bx - ax[i], ry = by - ay[i], rz = bz - az[i];
         const Lanes r2 = rx * rx + ry * ry + rz * rz;
