@@ -92,20 +92,29 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
   for (const Patch& p : layout.patches) total += p.area;
   row_budget_scale_ = total > 0 ? row_tolerance / total : 0;
   for (int o = 1; o <= kMaxOrder; ++o) run_points_[o - 1] = PatchPoints(o * o, int(n));
-  PointSet sampled;
   for (size_t i = 0; i < n; ++i) {
     const Region& r = layout.patches[i].region;
     PatchData& p = patch_[i];
     p.polynomial_map = r.hull_size == 4;  // the shapes whose hull is their corners
     p.center = r.center, p.radius = r.radius, p.area = r.area;
     p.h = std::max(r.len_u, r.len_v);
-    const int top = p.polynomial_map ? kMaxOrder : kMaxNestedOrder;
     if (!p.polynomial_map) p.curved = int(curved_points_.size()), curved_points_.emplace_back();
-    for (int o = 1; o <= top; ++o) {
-      PointSet& out = p.polynomial_map ? sampled : curved_points_[p.curved][o - 1];
-      out.clear();
-      sample_box(*r.shape, r.sign, r.box, o, o, out);
-      if (o <= kMaxOrder) run_points_[o - 1].set(int(i), out);
+  }
+  // Sampling, patch by patch in parallel (each writes its own points only).
+#pragma omp parallel
+  {
+    PointSet sampled;
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < n; ++i) {
+      const Region& r = layout.patches[i].region;
+      const PatchData& p = patch_[i];
+      const int top = p.polynomial_map ? kMaxOrder : kMaxNestedOrder;
+      for (int o = 1; o <= top; ++o) {
+        PointSet& out = p.polynomial_map ? sampled : curved_points_[p.curved][o - 1];
+        out.clear();
+        sample_box(*r.shape, r.sign, r.box, o, o, out);
+        if (o <= kMaxOrder) run_points_[o - 1].set(int(i), out);
+      }
     }
   }
   for (RuleArrays& r = rule_; const PatchData& p : patch_) {

@@ -42,27 +42,34 @@ bool surface_sees_itself(const Surface& s) {
 
 PatchLayout make_patches(const Scene& scene) {
   PatchLayout out;
+  // Which piece and cell every patch is, in order; then the patches (each
+  // measured by 24 × 24 points) in parallel, each independent of the others.
+  struct Cell { int surface, piece, i, j; };
+  std::vector<Cell> cells;
   for (size_t si = 0; si < scene.surfaces.size(); ++si) {
     const Surface& s = scene.surfaces[si];
-    out.first_patch.push_back(int(out.patches.size()));
+    out.first_patch.push_back(int(cells.size()));
     out.patch_count.push_back(s.patch_count());
     if (s.blocker) continue;
-    for (size_t pi = 0; pi < s.pieces.size(); ++pi) {
-      const Shape& shape = *s.pieces[pi];
-      const double sign = s.normal_sign(int(pi));
-      const ParamBox d = shape.domain();
+    for (size_t pi = 0; pi < s.pieces.size(); ++pi)
       for (int j = 0; j < s.nv; ++j)
-        for (int i = 0; i < s.nu; ++i) {
-          const ParamBox box{d.u0 + d.du() * i / s.nu, d.u0 + d.du() * (i + 1) / s.nu,
-                             d.v0 + d.dv() * j / s.nv, d.v0 + d.dv() * (j + 1) / s.nv};
-          Patch p;
-          p.surface = int(si);
-          p.piece = int(pi);
-          p.region = make_region(shape, sign, box);
-          measure(shape, sign, box, p);
-          out.patches.push_back(p);
-        }
-    }
+        for (int i = 0; i < s.nu; ++i) cells.push_back({int(si), int(pi), i, j});
+  }
+  out.patches.resize(cells.size());
+#pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const Cell& c = cells[k];
+    const Surface& s = scene.surfaces[c.surface];
+    const Shape& shape = *s.pieces[c.piece];
+    const double sign = s.normal_sign(c.piece);
+    const ParamBox d = shape.domain();
+    const ParamBox box{d.u0 + d.du() * c.i / s.nu, d.u0 + d.du() * (c.i + 1) / s.nu,
+                       d.v0 + d.dv() * c.j / s.nv, d.v0 + d.dv() * (c.j + 1) / s.nv};
+    Patch& p = out.patches[k];
+    p.surface = c.surface;
+    p.piece = c.piece;
+    p.region = make_region(shape, sign, box);
+    measure(shape, sign, box, p);
   }
   return out;
 }
