@@ -163,17 +163,24 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   std::vector<double> s_sums = row;  // Σ_j S_ij: closure scaling's first product
   // One pass over the estimates: their row sums, the worst one, and the
   // surface pairs with an entry above its budget (before dropping adds to them).
-  std::vector<double> err_row(n, 0.0);
+  // Per thread: the worst estimate and the hard surface pairs (a max and a
+  // set union: the same whichever thread saw which entry).
+  const int threads = omp_get_max_threads();
+  std::vector<double> worst(static_cast<size_t>(threads), 0.0);
+  std::vector<std::set<std::pair<int, int>>> hard(static_cast<size_t>(threads));
+  std::vector<double> err_row = store.error_row_sums([&](int64_t i, int64_t j, double e) {
+    const size_t t = size_t(omp_get_thread_num());
+    const double a = std::min(area[i], area[j]);
+    worst[t] = std::max(worst[t], e / a);
+    if (s.order == 0 && e > 0.25 * s.tolerance * a)
+      hard[t].insert({layout.patches[i].surface, layout.patches[j].surface});
+  });
   std::set<std::pair<int, int>> hard_pairs;
   double max_error = 0.0;
-  store.for_each_upper_error([&](int64_t i, int64_t j, double e) {
-    err_row[i] += e;
-    if (j != i) err_row[j] += e;
-    const double a = std::min(area[i], area[j]);
-    max_error = std::max(max_error, e / a);
-    if (s.order == 0 && e > 0.25 * s.tolerance * a)
-      hard_pairs.insert({layout.patches[i].surface, layout.patches[j].surface});
-  });
+  for (int t = 0; t < threads; ++t) {
+    max_error = std::max(max_error, worst[size_t(t)]);
+    hard_pairs.insert(hard[size_t(t)].begin(), hard[size_t(t)].end());
+  }
   int worst_raw = -1;
   double raw_max = 0.0;
   for (int i = 0; i < n; ++i) {

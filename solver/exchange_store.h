@@ -25,6 +25,10 @@ class DenseExchange {
   Matrix& exchange() { return S_; }
   // f(i, j, err S_ij) for every i <= j with a non-zero estimate.
   template <class Fn> void for_each_upper_error(Fn&& f) const;
+  // The same, f called from several threads at once (fixed blocks of rows
+  // over threads), returning Σ_j err S_ij over each whole row (the mirror
+  // included), summed in the same order for any thread count.
+  template <class Fn> std::vector<double> error_row_sums(Fn&& f) const;
   void add_error(int64_t i, int64_t j, double e);  // i <= j
   // The estimates of F_ij = S_ij / A_i, for the result (row by row).
   RowSource error_view_factors(const std::vector<double>& area) const;
@@ -48,6 +52,7 @@ class SparseExchange {
   void finish_assembly();
   Matrix& exchange() { return S_; }
   template <class Fn> void for_each_upper_error(Fn&& f) const;
+  template <class Fn> std::vector<double> error_row_sums(Fn&& f) const;  // serially here
   void add_error(int64_t i, int64_t j, double e);
   SparseRowMatrix error_view_factors(const std::vector<double>& area) const;
   // Removes entries whose S became exactly zero (dropped), keeping their
@@ -67,6 +72,52 @@ void DenseExchange::for_each_upper_error(Fn&& f) const {
     for (int64_t j = i; j < n_; ++j)
       if (row[j - i] != 0.0f) f(i, j, double(row[j - i]));
   }
+}
+
+template <class Fn>
+std::vector<double> DenseExchange::error_row_sums(Fn&& f) const {
+  // Blocks of about equal triangle area; each sums its rows' mirrored
+  // entries into its own column partials, added in block order at the end.
+  constexpr int kBlocks = 16;
+  std::vector<int64_t> start(kBlocks + 1, n_);
+  const double total = double(n_) * double(n_ + 1) / 2;
+  int64_t i = 0;
+  double done = 0;
+  for (int b = 0; b < kBlocks; ++b) {
+    start[b] = i;
+    while (i < n_ && done < total * (b + 1) / kBlocks) done += double(n_ - i), ++i;
+  }
+  std::vector<double> own(size_t(n_), 0.0), part(size_t(kBlocks) * size_t(n_), 0.0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int b = 0; b < kBlocks; ++b) {
+    double* col = part.data() + size_t(b) * size_t(n_);
+    for (int64_t r = start[b]; r < start[b + 1]; ++r) {
+      const float* row = err_.get() + index(r, r);
+      double s = 0.0;
+      for (int64_t j = r; j < n_; ++j) {
+        if (row[j - r] == 0.0f) continue;
+        const double e = double(row[j - r]);
+        s += e;
+        if (j != r) col[j] += e;
+        f(r, j, e);
+      }
+      own[size_t(r)] = s;
+    }
+  }
+  for (int b = 0; b < kBlocks; ++b)
+    for (int64_t j = 0; j < n_; ++j) own[size_t(j)] += part[size_t(b) * size_t(n_) + size_t(j)];
+  return own;
+}
+
+template <class Fn>
+std::vector<double> SparseExchange::error_row_sums(Fn&& f) const {
+  std::vector<double> sums(size_t(E_.rows()), 0.0);
+  for_each_upper_error([&](int64_t i, int64_t j, double e) {
+    sums[size_t(i)] += e;
+    if (j != i) sums[size_t(j)] += e;
+    f(i, j, e);
+  });
+  return sums;
 }
 
 template <class Fn>
