@@ -47,6 +47,19 @@ AssemblyCounts assemble(const Scene& scene, const PatchLayout& layout,
       const Surface& si = scene.surfaces[P[i].surface];
       const bool self_view = surface_sees_itself(si);
       int sweep_lo = 0, sweep_hi = 0;  // the j run far_row holds
+      // The swept far pairs j, j + 1, … up to the next pair of the run that
+      // is not far, in one tight loop (entries in column order); returns
+      // how many. The others take the steps below, one by one.
+      const auto far_pairs_from = [&](int j, int lo, int hi) {
+        const int8_t* order = far_row.order.data();
+        int k = j - lo;
+        for (; k < hi - lo && order[k] > 0; ++k) {
+          const double v = far_row.value[k];
+          const double err = far_row.error[k] + 64 * kEpsilon * std::abs(v);
+          if (v != 0.0 || err != 0.0) row.push_back({lo + k, v, err});
+        }
+        return k - (j - lo);
+      };
       for (int j = i; j < n; ++j) {
         if (stop()) {
           stopped = true;
@@ -67,11 +80,9 @@ AssemblyCounts assemble(const Scene& scene, const PatchLayout& layout,
             sweep_lo = j, sweep_hi = layout.first_patch[t] + layout.patch_count[t];
             evals += far.sweep(i, sweep_lo, sweep_hi, kBudgetShare * options.tolerance, far_row);
           }
-          if (far_row.order[j - sweep_lo] > 0) {
-            ++open;
-            const double v = far_row.value[j - sweep_lo];
-            const double err = far_row.error[j - sweep_lo] + 64 * kEpsilon * std::abs(v);
-            if (v != 0.0 || err != 0.0) row.push_back({j, v, err});
+          if (const int done = far_pairs_from(j, sweep_lo, sweep_hi); done > 0) {
+            pairs += done - 1, open += done;  // j itself is counted above
+            j += done - 1;
             continue;
           }
         }
