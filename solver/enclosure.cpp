@@ -88,6 +88,45 @@ Eigen::VectorXd times(const M& S, const Eigen::VectorXd& d) {
   return out;
 }
 
+// Dense S is exactly symmetric (the lower triangle is the mirror): S x from
+// the upper triangle alone reads half the matrix, row i giving both
+// Σ_{j≥i} S_ij x_j and S_ij x_i to every y_j, j > i. Fixed blocks of rows of
+// about equal triangle area go to threads, each with its own column
+// partials, added in block order: the same y for any thread count.
+Eigen::VectorXd times(const RowMatrix& S, const Eigen::VectorXd& x) {
+  constexpr int kBlocks = 16;
+  const int64_t n = S.rows();
+  std::vector<int64_t> start(kBlocks + 1, n);
+  const double total = double(n) * double(n + 1) / 2;
+  int64_t i = 0;
+  double done = 0;
+  for (int b = 0; b < kBlocks; ++b) {
+    start[b] = i;
+    while (i < n && done < total * (b + 1) / kBlocks) done += double(n - i), ++i;
+  }
+  Eigen::VectorXd own(n);
+  std::vector<double> part(size_t(kBlocks) * size_t(n), 0.0);
+  const double* __restrict xs = x.data();
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int b = 0; b < kBlocks; ++b) {
+    double* __restrict col = part.data() + size_t(b) * size_t(n);
+    for (int64_t r = start[b]; r < start[b + 1]; ++r) {
+      const double* __restrict row = S.data() + r * n;
+      const double xr = xs[r];
+      double s = row[r] * xr;
+#pragma omp simd reduction(+ : s)
+      for (int64_t j = r + 1; j < n; ++j) {
+        s += row[j] * xs[j];
+        col[j] += row[j] * xr;
+      }
+      own[r] = s;
+    }
+  }
+  for (int b = 0; b < kBlocks; ++b)
+    for (int64_t j = 0; j < n; ++j) own[j] += part[size_t(b) * size_t(n) + size_t(j)];
+  return own;
+}
+
 constexpr double kClosureTarget = 1e-14;  // every |d_i (S d)_i / A_i − 1| below this
 
 // The worst row of d_i (S d)_i against A_i, over rows that see something.

@@ -65,7 +65,8 @@ struct ClosureScaling {
 };
 
 // Finds d > 0 with Σ_j d_i S_ij d_j = A_i and replaces S by D S D: stays
-// symmetric and non-negative, and its zeros stay zero.
+// symmetric and non-negative, and its zeros stay zero. S must be symmetric
+// (dense: its products read the upper triangle only).
 ClosureScaling scale_to_closure(RowMatrix& S, const std::vector<double>& area);
 ClosureScaling scale_to_closure(SparseRowMatrix& S, const std::vector<double>& area);
 // Closure scaling and S → F in one: on return S holds F = diag(1/A) D S D
