@@ -168,8 +168,8 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   const int threads = omp_get_max_threads();
   std::vector<double> worst(static_cast<size_t>(threads), 0.0);
   std::vector<std::set<std::pair<int, int>>> hard(static_cast<size_t>(threads));
-  std::vector<double> err_row = store.error_row_sums([&](int64_t i, int64_t j, double e) {
-    const size_t t = size_t(omp_get_thread_num());
+  std::vector<double> err_row = store.error_row_sums([&](int thread, int64_t i, int64_t j, double e) {
+    const size_t t = size_t(thread);
     const double a = std::min(area[i], area[j]);
     worst[t] = std::max(worst[t], e / a);
     if (s.order == 0 && e > 0.25 * s.tolerance * a)

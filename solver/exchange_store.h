@@ -11,6 +11,8 @@
 #include <memory>
 #include <vector>
 
+#include <omp.h>
+
 #include "io/result.h"
 #include "solver/assemble.h"
 
@@ -25,8 +27,9 @@ class DenseExchange {
   Matrix& exchange() { return S_; }
   // f(i, j, err S_ij) for every i <= j with a non-zero estimate.
   template <class Fn> void for_each_upper_error(Fn&& f) const;
-  // The same, f called from several threads at once (fixed blocks of rows
-  // over threads), returning Σ_j err S_ij over each whole row (the mirror
+  // The same, f(thread, i, j, e) called from several threads at once (fixed
+  // blocks of rows over threads; `thread` is the caller's OpenMP thread
+  // number, for per-thread results), returning Σ_j err S_ij over each whole row (the mirror
   // included), summed in the same order for any thread count.
   template <class Fn> std::vector<double> error_row_sums(Fn&& f) const;
   void add_error(int64_t i, int64_t j, double e);  // i <= j
@@ -90,6 +93,7 @@ std::vector<double> DenseExchange::error_row_sums(Fn&& f) const {
   std::vector<double> own(size_t(n_), 0.0), part(size_t(kBlocks) * size_t(n_), 0.0);
 #pragma omp parallel for schedule(dynamic, 1)
   for (int b = 0; b < kBlocks; ++b) {
+    const int thread = omp_get_thread_num();
     double* col = part.data() + size_t(b) * size_t(n_);
     for (int64_t r = start[b]; r < start[b + 1]; ++r) {
       const float* row = err_.get() + index(r, r);
@@ -99,7 +103,7 @@ std::vector<double> DenseExchange::error_row_sums(Fn&& f) const {
         const double e = double(row[j - r]);
         s += e;
         if (j != r) col[j] += e;
-        f(r, j, e);
+        f(thread, r, j, e);
       }
       own[size_t(r)] = s;
     }
@@ -115,7 +119,7 @@ std::vector<double> SparseExchange::error_row_sums(Fn&& f) const {
   for_each_upper_error([&](int64_t i, int64_t j, double e) {
     sums[size_t(i)] += e;
     if (j != i) sums[size_t(j)] += e;
-    f(i, j, e);
+    f(0, i, j, e);
   });
   return sums;
 }
