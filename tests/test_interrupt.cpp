@@ -126,7 +126,8 @@ TEST_F(Interrupt, DuringTheComputationReportsProgressAndWritesNothing) {
   ASSERT_GT(seconds, 0.15) << "scene too fast to interrupt";
 
   std::mt19937 rng(20261213);
-  std::uniform_real_distribution<double> moment(0.25, 0.7);  // well inside the computation
+  // Inside the computation: it is the first part of the run, the write the rest.
+  std::uniform_real_distribution<double> moment(0.15, 0.55);
   int in_computation = 0, interrupted = 0;
   for (int k = 0; k < 12 && interrupted < 4; ++k) {
     const int sig = k % 2 ? SIGTERM : SIGINT;
@@ -139,8 +140,16 @@ TEST_F(Interrupt, DuringTheComputationReportsProgressAndWritesNothing) {
       before = existing_result();
       continue;
     }
-    ++interrupted;
     EXPECT_EQ(o.status, 128 + sig) << o.log;
+    // The computation is short next to the write on this scene: a kill may
+    // land in the write, which must be clean too (DuringTheWrite tests that
+    // path) but is not the kill this test is after; try again.
+    if (o.log.find("interrupted while writing") != std::string::npos) {
+      EXPECT_TRUE(temporaries().empty());
+      EXPECT_EQ(slurp(path("out.h5")), before) << "existing result touched";
+      continue;
+    }
+    ++interrupted;
     EXPECT_NE(o.log.find(sig == SIGINT ? "interrupted (SIGINT) after" : "interrupted (SIGTERM) after"),
               std::string::npos) << o.log;
     // On a loaded machine a kill may land just after the assembly: also clean.
