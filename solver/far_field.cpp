@@ -91,19 +91,38 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
   double total = 0;
   for (const Patch& p : layout.patches) total += p.area;
   row_budget_scale_ = total > 0 ? row_tolerance / total : 0;
+  for (int o = 1; o <= kMaxOrder; ++o) run_points_[o - 1] = PatchPoints(o * o, int(n));
   for (size_t i = 0; i < n; ++i) {
     const Region& r = layout.patches[i].region;
     PatchData& p = patch_[i];
     p.polynomial_map = r.hull_size == 4;  // the shapes whose hull is their corners
     p.center = r.center, p.radius = r.radius, p.area = r.area;
     p.h = std::max(r.len_u, r.len_v);
-    const int top = p.polynomial_map ? kMaxOrder : kMaxNestedOrder;
-    for (int o = 1; o <= top; ++o) sample_box(*r.shape, r.sign, r.box, o, o, p.points[o - 1]);
+    if (!p.polynomial_map) p.curved = int(curved_points_.size()), curved_points_.emplace_back();
   }
-  for (int o = 1; o <= kMaxOrder; ++o) {
-    run_points_[o - 1] = PatchPoints(o * o, int(n));
-    for (size_t i = 0; i < n; ++i) run_points_[o - 1].set(int(i), patch_[i].points[o - 1]);
+  // Sampling, patch by patch in parallel (each writes its own points only).
+#pragma omp parallel
+  {
+    PointSet sampled;
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < n; ++i) {
+      const Region& r = layout.patches[i].region;
+      const PatchData& p = patch_[i];
+      const int top = p.polynomial_map ? kMaxOrder : kMaxNestedOrder;
+      for (int o = 1; o <= top; ++o) {
+        PointSet& out = p.polynomial_map ? sampled : curved_points_[p.curved][o - 1];
+        out.clear();
+        sample_box(*r.shape, r.sign, r.box, o, o, out);
+        if (o <= kMaxOrder) run_points_[o - 1].set(int(i), out);
+      }
+    }
   }
+  for (RuleArrays& r = rule_; const PatchData& p : patch_) {
+    r.cx.push_back(p.center.x()), r.cy.push_back(p.center.y()), r.cz.push_back(p.center.z());
+    r.radius.push_back(p.radius), r.h.push_back(p.h), r.area.push_back(p.area);
+    r.polynomial_map.push_back(p.polynomial_map ? 1.0 : 0.0);
+  }
+  for (const Patch& p : layout.patches) rule_.patch_area.push_back(p.area);
   surfaces_ = scene.surfaces.size();
   facing_.assign(surfaces_ * surfaces_, SurfaceFacing::per_pair);
   for (size_t a = 0; a < surfaces_; ++a)
@@ -115,6 +134,16 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
       if (ab == Facing::none || ba == Facing::none) facing_[a * surfaces_ + b] = SurfaceFacing::none;
       else if (ab == Facing::all && ba == Facing::all) facing_[a * surfaces_ + b] = SurfaceFacing::all;
     }
+}
+
+const PointSet& FarField::points(int p, int order, PointSet& scratch) const {
+  if (patch_[p].curved >= 0) return curved_points_[patch_[p].curved][order - 1];
+  if (order > kMaxOrder) {
+    scratch.clear();
+    return scratch;
+  }
+  run_points_[order - 1].get(p, scratch);
+  return scratch;
 }
 
 bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimate& out) const {
@@ -140,7 +169,9 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   const double rho2 = rho * rho;
   // The pair's size: its one-point value (cosines included, which the
   // bound A_a A_b / (π d²) leaves out — grazing pairs are much smaller).
-  const double one_point = small_kernel_sum(a.points[0], b.points[0]);
+  // Scratch for the points of polynomial patches (gathered, not stored per patch).
+  thread_local PointSet sa, sb;
+  const double one_point = small_kernel_sum(points(i, 1, sa), points(j, 1, sb));
   const double bound = a.area * b.area / (std::numbers::pi * dc * dc);
   const double magnitude = one_point > 0 ? one_point : bound;
   double predicted = kRuleConstant * magnitude / rho2;
@@ -148,8 +179,9 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   while (predicted > budget && order < kMaxOrder) predicted /= rho2, ++order;
   if (predicted > budget) return false;
   if (curved) {
-    const double lo = order == 1 ? one_point : small_kernel_sum(a.points[order - 1], b.points[order - 1]);
-    const PointSet &pa = a.points[order + 1], &pb = b.points[order + 1];
+    const double lo =
+        order == 1 ? one_point : small_kernel_sum(points(i, order, sa), points(j, order, sb));
+    const PointSet &pa = points(i, order + 2, sa), &pb = points(j, order + 2, sb);
     const double hi = small_kernel_sum(pa, pb);
     if (!(std::abs(hi - lo) + predicted <= budget)) return false;
     out.value = hi;
@@ -159,7 +191,7 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
     out.hard = false;
     return true;
   }
-  const PointSet &pa = a.points[order - 1], &pb = b.points[order - 1];
+  const PointSet &pa = points(i, order, sa), &pb = points(j, order, sb);
   out.value = order == 1 ? one_point : small_kernel_sum(pa, pb);
   out.error = predicted;
   out.evaluations = int64_t(pa.size()) * pb.size() + (order == 1 ? 0 : 1);
@@ -167,46 +199,80 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   return true;
 }
 
+// Built for AVX-512, AVX2 and baseline x86-64 like the kernels (the rule
+// loop below vectorises across the run); the same machine always runs the
+// same clone.
+[[gnu::target_clones("avx512f", "avx2", "default")]]
 int64_t FarField::sweep(int i, int j0, int j1, double share, Row& row) const {
   const int n = j1 - j0;
   row.order.assign(n, 0);
-  row.value.resize(n), row.error.resize(n), row.one.resize(n);
-  const PatchData& a = patch_[i];
-  if (n <= 0 || !a.polynomial_map) return 0;
+  row.value.resize(n), row.error.resize(n), row.one.resize(n), row.orders.resize(n);
+  if (n <= 0 || !patch_[i].polynomial_map) return 0;
   int64_t evals = 0;
   // One-point values of the whole run (needed for the rule's magnitude).
-  far_run_sum(a.points[0], run_points_[0], j0, j1, row.one.data());
-  const double area_i = layout_.patches[i].area;
+  run_points_[0].get(i, row.a);
+  far_run_sum(row.a, run_points_[0], j0, j1, row.one.data());
+  // The rule for every pair of the run in one vector loop: no branch, the
+  // order found by three conditional divisions (the bound only falls, so
+  // this is the smallest n with C S̃ ρ^(−2n) ≤ budget), order 0 where the pair
+  // is not far, not certified at kMaxOrder, or has a curved map.
+  const RuleArrays& r = rule_;
+  const double area_i = r.patch_area[i], ax = r.cx[i], ay = r.cy[i], az = r.cz[i];
+  const double ra = r.radius[i], ha = r.h[i], sa = r.area[i];
+  const double* __restrict cx = r.cx.data();
+  const double* __restrict cy = r.cy.data();
+  const double* __restrict cz = r.cz.data();
+  const double* __restrict radius = r.radius.data();
+  const double* __restrict h = r.h.data();
+  const double* __restrict area = r.area.data();
+  const double* __restrict patch_area = r.patch_area.data();
+  const double* __restrict polynomial_map = r.polynomial_map.data();
+  const double row_scale = row_budget_scale_;
+  const double* __restrict one = row.one.data();
+  double* __restrict error = row.error.data();
+  double* __restrict value = row.value.data();
+  double* __restrict orders = row.orders.data();
+#pragma omp simd
   for (int j = j0; j < j1; ++j) {
-    const PatchData& b = patch_[j];
-    if (!b.polynomial_map) continue;
-    const double area_j = layout_.patches[j].area;
+    const double area_j = patch_area[j];
     const double budget =
-        std::min(share * std::min(area_i, area_j), row_budget_scale_ * area_i * area_j);
-    const double dc = (a.center - b.center).norm();
-    const double gap = dc - a.radius - b.radius;
-    const double delta = 2.0 * gap / std::max(a.h, b.h);
-    if (!(delta >= kCertainDelta)) continue;
+        std::min(share * std::min(area_i, area_j), row_scale * area_i * area_j);
+    const double dx = ax - cx[j], dy = ay - cy[j], dz = az - cz[j];
+    const double d2 = dx * dx + dy * dy + dz * dz, dc = std::sqrt(d2);
+    const double gap = dc - ra - radius[j];
+    const double delta = 2.0 * gap / std::max(ha, h[j]);
     const double rho = delta + std::sqrt(1.0 + delta * delta);
-    const double rho2 = rho * rho;
-    const double one_point = row.one[j - j0];
-    const double bound = a.area * b.area / (std::numbers::pi * dc * dc);
-    double predicted = kRuleConstant * (one_point > 0 ? one_point : bound) / rho2;
-    int order = 1;
-    while (predicted > budget && order < kMaxOrder) predicted /= rho2, ++order;
-    if (predicted > budget) continue;
-    row.order[j - j0] = int8_t(order);
-    row.error[j - j0] = predicted;
-    row.value[j - j0] = one_point;
-    evals += order == 1 ? 1 : 1 + int64_t(order) * order * order * order;
+    const double inv_rho2 = 1.0 / (rho * rho);
+    const double one_point = one[j - j0];
+    const double bound = sa * area[j] / (std::numbers::pi * d2);
+    double predicted = kRuleConstant * (one_point > 0 ? one_point : bound) * inv_rho2;
+    static_assert(kMaxOrder == 4, "three steps below: orders 1 to 4");
+    double order = 1;
+    const auto step = [&] {
+      const bool more = predicted > budget;
+      predicted = more ? predicted * inv_rho2 : predicted;
+      order += more ? 1.0 : 0.0;
+    };
+    step(), step(), step();
+    const bool far = (delta >= kCertainDelta) & (predicted <= budget) & (polynomial_map[j] > 0);
+    orders[j - j0] = far ? order : 0.0;
+    error[j - j0] = predicted;
+    value[j - j0] = one_point;
+  }
+  for (int k = 0; k < n; ++k) {
+    const int order = int(orders[k]);
+    row.order[k] = int8_t(order);
+    evals += order == 0 ? 0 : order == 1 ? 1 : 1 + order * order * order * order;
   }
   // Each run of consecutive pairs of one order above 1 in one sweep.
   for (int s = 0; s < n;) {
     const int order = row.order[s];
     int e = s + 1;
     while (e < n && row.order[e] == order) ++e;
-    if (order > 1)
-      far_run_sum(a.points[order - 1], run_points_[order - 1], j0 + s, j0 + e, row.value.data() + s);
+    if (order > 1) {
+      if (row.a.size() != order * order) run_points_[order - 1].get(i, row.a);
+      far_run_sum(row.a, run_points_[order - 1], j0 + s, j0 + e, row.value.data() + s);
+    }
     s = e;
   }
   return evals;
