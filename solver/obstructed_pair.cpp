@@ -298,7 +298,7 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
     const Region* inner = coaxial_cylinder_target(b, c.cyl, t) ? &b : coaxial_cylinder_target(a, c.cyl, t) ? &a : nullptr;
     if (inner) {
       const Region& outer = inner == &b ? a : b;
-      Inner in{*inner, occ, candidates, false, {}, {}, count, nullptr};
+      Inner in{*inner, occ, candidates, false, {}, {}, count, nullptr, nullptr, {}};
       in.cyl = &c, in.coax = t;
       // A tenth of the budget, spread over the outer side by |m|.
       in.cyl_tol = 0.1 * budget / std::max(outer.area, 1e-300);
@@ -321,7 +321,7 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   const Region& inner = inner_is_b ? b : a;
   const Region& outer = inner_is_b ? a : b;
   const bool exact = blockers_polygons && (b_poly || a_poly);
-  Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball};
+  Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball, nullptr, {}};
   if (!(b_poly || a_poly)) in.ball = nullptr;
   for (int k : candidates) in.blockers.push_back(&occ.items()[k].outline);
   PairEstimate total;
