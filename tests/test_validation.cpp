@@ -1,8 +1,9 @@
 // The analytic validation cases (validation/, copied from ../shared/validation):
 // every check — hard and obstructed ones included — within the tolerance, and
 // the solver's own estimate never below the actual error. At 1e-6 for every
-// case (what `vfsolve validate --quick` runs), at 1e-4 and 1e-8
-// (refined patch grids and 1e-10: `vfsolve validate`, docs/accuracy.md) for the cases that take well under a second.
+// case (what `vfsolve validate --quick` runs) and at 1e-4; at 1e-8 for the
+// cases that take well under a second (refined patch grids, 1e-10 and the
+// slow cases at 1e-8: `vfsolve validate`, docs/accuracy.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,7 +26,7 @@ std::vector<std::string> scenes(const std::set<std::string>& leave_out = {}) {
 }
 
 // Cases that take tens of seconds (curved blockers: a sphere or an inner
-// cylinder shadowing plane pairs) run at 1e-6 only; their other tolerances
+// cylinder shadowing plane pairs) run at 1e-4 and 1e-6 only; 1e-8 and 1e-10
 // are in `vfsolve validate` (docs/accuracy.md).
 const std::set<std::string> kSlow = {"cases/sphere_to_cube_face.yaml", "cases/conc_cyl_inner_to_outer.yaml",
                                      "cases/conc_cyl_outer_to_outer.yaml"};
@@ -64,9 +65,9 @@ class ValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(ValidationCase, WithinToleranceAt1e6) { expect_within(GetParam(), 1e-6); }
 INSTANTIATE_TEST_SUITE_P(Shared, ValidationCase, ::testing::ValuesIn(scenes()), case_name);
 
-class FastValidationCase : public ::testing::TestWithParam<std::string> {};
-TEST_P(FastValidationCase, WithinToleranceAt1e4) { expect_within(GetParam(), 1e-4); }
-INSTANTIATE_TEST_SUITE_P(Shared, FastValidationCase, ::testing::ValuesIn(scenes(kSlow)), case_name);
+class LooseValidationCase : public ::testing::TestWithParam<std::string> {};
+TEST_P(LooseValidationCase, WithinToleranceAt1e4) { expect_within(GetParam(), 1e-4); }
+INSTANTIATE_TEST_SUITE_P(Shared, LooseValidationCase, ::testing::ValuesIn(scenes()), case_name);
 
 class TightValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(TightValidationCase, WithinToleranceAt1e8) { expect_within(GetParam(), 1e-8); }
