@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/matrix_rows.h"
+#include "solver/triangle_row_blocks.h"
 
 namespace vfs {
 
@@ -94,21 +95,13 @@ Eigen::VectorXd times(const M& S, const Eigen::VectorXd& d) {
 // about equal triangle area go to threads, each with its own column
 // partials, added in block order: the same y for any thread count.
 Eigen::VectorXd times(const RowMatrix& S, const Eigen::VectorXd& x) {
-  constexpr int kBlocks = 16;
   const int64_t n = S.rows();
-  std::vector<int64_t> start(kBlocks + 1, n);
-  const double total = double(n) * double(n + 1) / 2;
-  int64_t i = 0;
-  double done = 0;
-  for (int b = 0; b < kBlocks; ++b) {
-    start[b] = i;
-    while (i < n && done < total * (b + 1) / kBlocks) done += double(n - i), ++i;
-  }
+  const auto start = triangle_row_blocks(n);
   Eigen::VectorXd own(n);
-  std::vector<double> part(size_t(kBlocks) * size_t(n), 0.0);
+  std::vector<double> part(size_t(kTriangleBlocks) * size_t(n), 0.0);
   const double* __restrict xs = x.data();
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int b = 0; b < kBlocks; ++b) {
+  for (int b = 0; b < kTriangleBlocks; ++b) {
     double* __restrict col = part.data() + size_t(b) * size_t(n);
     for (int64_t r = start[b]; r < start[b + 1]; ++r) {
       const double* __restrict row = S.data() + r * n;
@@ -122,8 +115,7 @@ Eigen::VectorXd times(const RowMatrix& S, const Eigen::VectorXd& x) {
       own[r] = s;
     }
   }
-  for (int b = 0; b < kBlocks; ++b)
-    for (int64_t j = 0; j < n; ++j) own[j] += part[size_t(b) * size_t(n) + size_t(j)];
+  add_block_partials(part, n, own.data());
   return own;
 }
 

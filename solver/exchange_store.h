@@ -15,6 +15,7 @@
 
 #include "io/result.h"
 #include "solver/assemble.h"
+#include "solver/triangle_row_blocks.h"
 
 namespace vfs {
 
@@ -81,18 +82,10 @@ template <class Fn>
 std::vector<double> DenseExchange::error_row_sums(Fn&& f) const {
   // Blocks of about equal triangle area; each sums its rows' mirrored
   // entries into its own column partials, added in block order at the end.
-  constexpr int kBlocks = 16;
-  std::vector<int64_t> start(kBlocks + 1, n_);
-  const double total = double(n_) * double(n_ + 1) / 2;
-  int64_t i = 0;
-  double done = 0;
-  for (int b = 0; b < kBlocks; ++b) {
-    start[b] = i;
-    while (i < n_ && done < total * (b + 1) / kBlocks) done += double(n_ - i), ++i;
-  }
-  std::vector<double> own(size_t(n_), 0.0), part(size_t(kBlocks) * size_t(n_), 0.0);
+  const auto start = triangle_row_blocks(n_);
+  std::vector<double> own(size_t(n_), 0.0), part(size_t(kTriangleBlocks) * size_t(n_), 0.0);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int b = 0; b < kBlocks; ++b) {
+  for (int b = 0; b < kTriangleBlocks; ++b) {
     const int thread = omp_get_thread_num();
     double* col = part.data() + size_t(b) * size_t(n_);
     for (int64_t r = start[b]; r < start[b + 1]; ++r) {
@@ -108,8 +101,7 @@ std::vector<double> DenseExchange::error_row_sums(Fn&& f) const {
       own[size_t(r)] = s;
     }
   }
-  for (int b = 0; b < kBlocks; ++b)
-    for (int64_t j = 0; j < n_; ++j) own[size_t(j)] += part[size_t(b) * size_t(n_) + size_t(j)];
+  add_block_partials(part, n_, own.data());
   return own;
 }
 
