@@ -1,6 +1,8 @@
 #pragma once
 // Helpers for the shapes' shadow-ray tests (Shape::blocks_segment): the open
-// part of a segment that counts as a hit, and angle-range membership.
+// part of a segment that counts as a hit, and angle-range membership; and
+// the distance from a point to a segment.
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/vec3.h"
@@ -13,6 +15,14 @@ namespace vfs::segment {
 constexpr double kEnd = 1e-10;
 
 inline bool inside(double tau) { return tau > kEnd && tau < 1.0 - kEnd; }
+
+// Distance from x to the segment [a, b] (a point when a = b).
+inline double distance_to(const Vec3& x, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double dd = d.squaredNorm();
+  const double t = dd > 0 ? std::clamp((x - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (x - (a + t * d)).norm();
+}
 
 // Whether angle a lies in [a0, a1] modulo 2π (a1 − a0 ≤ 2π).
 inline bool angle_in(double a, double a0, double a1) {

@@ -6,19 +6,12 @@
 #include <numbers>
 
 #include "geometry/convex_body.h"
+#include "geometry/segment.h"
 
 #include "solver/patches.h"
 
 namespace vfs {
 namespace {
-
-// Distance from x to the segment [a, b].
-double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double dd = d.squaredNorm();
-  const double t = dd > 0 ? std::clamp((x - a).dot(d) / dd, 0.0, 1.0) : 0.0;
-  return (x - (a + t * d)).norm();
-}
 
 // Range of n·(x − o) over a region's hull points.
 void side_range(const Region& r, const Vec3& n, const Vec3& o, double& lo, double& hi) {
@@ -231,7 +224,7 @@ ShaftResult Occluders::classify(const Region& a, int sa, const Region& b, int sb
     // Bounding volumes: the union box, then the capsule around the centres.
     const Bounds& ob = o.whole.aabb;
     if ((ob.lo.array() > hi.array() + eps).any() || (ob.hi.array() < lo.array() - eps).any()) continue;
-    if (distance_to_segment(o.whole.center, a.center, b.center) > o.whole.radius + reach + eps) continue;
+    if (segment::distance_to(o.whole.center, a.center, b.center) > o.whole.radius + reach + eps) continue;
     if (!o.planar) {
       // Both regions inside the convex solid whose boundary holds the piece
       // (a ball; the infinite cylinder or cone of a lateral surface): a

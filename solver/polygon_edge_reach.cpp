@@ -3,15 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/segment.h"
+
 namespace vfs {
 namespace {
-
-double point_segment_distance(const Vec3& x, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double dd = d.squaredNorm();
-  const double t = dd > 0 ? std::clamp((x - a).dot(d) / dd, 0.0, 1.0) : 0.0;
-  return (x - (a + t * d)).norm();
-}
 
 // A planar convex quadrilateral q[0..3] (in order around its boundary).
 struct Quad {
@@ -21,7 +16,7 @@ struct Quad {
 
 double point_quad_distance(const Vec3& x, const Quad& c) {
   double best = 1e300;
-  for (int k = 0; k < 4; ++k) best = std::min(best, point_segment_distance(x, c.q[k], c.q[(k + 1) % 4]));
+  for (int k = 0; k < 4; ++k) best = std::min(best, segment::distance_to(x, c.q[k], c.q[(k + 1) % 4]));
   if (c.n.squaredNorm() == 0) return best;
   // Inside the quad's outline: the height above its plane.
   const double h = c.n.dot(x - c.q[0]);
@@ -65,7 +60,7 @@ double quad_line_distance(const Quad& c, const Vec3& a, const Vec3& t) {
   }
   double best = 1e300, span = 0, area = 0;
   for (int k = 0; k < 4; ++k) {
-    best = std::min(best, point_segment_distance(Vec3::Zero(), p[k], p[(k + 1) % 4]));
+    best = std::min(best, segment::distance_to(Vec3::Zero(), p[k], p[(k + 1) % 4]));
     span = std::max(span, (p[(k + 1) % 4] - p[k]).norm());
     area += t.dot((p[k] - p[0]).cross(p[(k + 1) % 4] - p[0]));
   }
@@ -89,8 +84,8 @@ double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Ve
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   // Closest points by clamped parameters; the end-point distances cover
   // every case where the clamp bites.
-  double best = std::min({point_segment_distance(p0, q0, q1), point_segment_distance(p1, q0, q1),
-                          point_segment_distance(q0, p0, p1), point_segment_distance(q1, p0, p1)});
+  double best = std::min({segment::distance_to(p0, q0, q1), segment::distance_to(p1, q0, q1),
+                          segment::distance_to(q0, p0, p1), segment::distance_to(q1, p0, p1)});
   if (a == 0 || e == 0) return best;
   const double b = d1.dot(d2), c = d1.dot(r), den = a * e - b * b;
   if (den <= 1e-14 * a * e) return best;  // parallel: an end point is closest
@@ -104,7 +99,7 @@ EdgeReach polygon_edge_reach(const Region& cell, const Polygon4& poly) {
   if (cell.hull_size != 4) {
     for (int k = 0; k < 4; ++k) {
       const double d =
-          std::max(0.0, point_segment_distance(cell.center, poly.v[k], poly.v[(k + 1) % 4]) - cell.radius);
+          std::max(0.0, segment::distance_to(cell.center, poly.v[k], poly.v[(k + 1) % 4]) - cell.radius);
       out.u = std::min(out.u, d), out.v = std::min(out.v, d);
     }
     return out;
