@@ -5,7 +5,6 @@
 // H5Ocopy (chunking and compression kept), root attributes byte for byte.
 #include "io/radiation_file.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/fsync_path.h"
 #include "io/hdf5_handle.h"
 #include "io/scene.h"
 
@@ -259,13 +259,6 @@ void check_sizes(const std::string& path, const RadiationData& d, size_t N, size
   need("surface_conductance columns", size_t(d.surface_conductance.cols()), S, "S");
   need("surface_gebhart_ambient", d.surface_gebhart_ambient.size(), S, "S");
   need("surface_conductance_ambient", d.surface_conductance_ambient.size(), S, "S");
-}
-
-void fsync_path(const std::string& p, bool directory) {
-  const int fd = ::open(p.c_str(), directory ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
-  if (fd < 0) return;
-  (void)::fsync(fd);
-  ::close(fd);
 }
 
 // ---------------------------------------------------------------------------

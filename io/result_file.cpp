@@ -14,7 +14,6 @@
 // layout throws InputError naming the file and the dataset.
 #include "io/result_file.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <hdf5.h>
@@ -32,6 +31,7 @@
 #include <vector>
 
 #include "io/available_memory.h"
+#include "io/fsync_path.h"
 #include "io/hdf5_crash_guard.h"
 #include "io/hdf5_handle.h"
 #include "io/interrupt_safe_file.h"
@@ -480,14 +480,6 @@ class Writer {
   bool raw_ok_;
   std::vector<RawDataset> raw_;  // allocated, to be written after the close
 };
-
-// Best effort: the data reaches the disk before the rename makes it visible.
-void fsync_path(const std::string& p, bool directory) {
-  int fd = ::open(p.c_str(), directory ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
-  if (fd < 0) return;
-  (void)::fsync(fd);
-  ::close(fd);
-}
 
 // ---------------------------------------------------------------------------
 // Reading.
