@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "io/radiation_file.h"
 #include "io/result_file.h"
 #include "io/scene.h"
@@ -42,6 +43,7 @@ LinearSolver solver_choice(const std::string& s) {
 }  // namespace
 
 int radiate(const RadiateArgs& a) {
+  install_interrupt_handlers();  // a signal: nothing written, the result file untouched
   const ViewFactorResult r = read_result(a.file);
   const SceneSource src = scene_for(a, r);
   const std::string& where = src.label;
@@ -159,6 +161,11 @@ int radiate(const RadiateArgs& a) {
     d.surface_conductance = x.surface_conductance;
     d.surface_gebhart_ambient = vec(x.surface_gebhart_ambient);
     d.surface_conductance_ambient = vec(x.surface_conductance_ambient);
+  }
+  if (const int signo = interrupt_flag().load()) {
+    fmt::print(stderr, "vfsolve radiate: interrupted ({}) before writing; {} untouched\n",
+               signal_name(signo), a.file);
+    return 128 + signo;
   }
   write_radiation(a.file, d);
 

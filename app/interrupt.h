@@ -1,5 +1,5 @@
 #pragma once
-// SIGINT and SIGTERM during `run`. While the solver computes, the first
+// SIGINT and SIGTERM during `run` and `radiate`. While the solver computes, the first
 // signal only sets the cancel flag: the assembly stops after the pairs in
 // flight and `run` reports what was done, writing nothing. While the result
 // is being written, the handler removes the temporary file and ends the

@@ -16,6 +16,7 @@
 
 #include "io/fsync_path.h"
 #include "io/hdf5_handle.h"
+#include "io/interrupt_safe_file.h"
 #include "io/scene.h"
 
 namespace vfs {
@@ -363,6 +364,7 @@ void write_radiation(const std::string& path, const RadiationData& d) {
     if (!std::filesystem::is_regular_file(path, ec))
       throw InputError(path + ": cannot open result file: no such file");
   }
+  arm_temp_file(tmp);  // a SIGINT/SIGTERM from here on removes it (app/interrupt.cpp)
   try {
     Handle src = open_file(path, H5F_ACC_RDONLY);
     check_sizes(path, d, patch_count(src.get(), path), surface_count(src.get(), path));
@@ -375,12 +377,14 @@ void write_radiation(const std::string& path, const RadiationData& d) {
     fsync_path(tmp, false);
   } catch (const InputError&) {
     std::remove(tmp.c_str());
+    disarm_temp_file();
     throw;
   } catch (const std::exception& e) {
     std::remove(tmp.c_str());
+    disarm_temp_file();
     throw std::runtime_error(path + ": cannot write /radiation: " + e.what());
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (rename_armed_temp_file(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot write /radiation: cannot rename '" + tmp +

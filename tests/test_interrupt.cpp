@@ -1,7 +1,8 @@
-// SIGINT / SIGTERM at random moments of `vfsolve run` (app/interrupt.h): no
-// result and no temporary file is ever left behind, an existing result is
-// byte-identical afterwards unless the run had completed, and an interrupt
-// during the computation says how far it got.
+// SIGINT / SIGTERM at random moments of `vfsolve run` and during the write of
+// `vfsolve radiate` (app/interrupt.h): no result and no temporary file is
+// ever left behind, an existing result is byte-identical afterwards unless
+// the command had completed, and an interrupt during the computation says
+// how far it got.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -195,6 +196,42 @@ TEST_F(Interrupt, DuringTheWriteRemovesTheTemporary) {
       EXPECT_EQ(o.status, 128 + sig) << o.log;
     }
     expect_clean(o, before, reference, "kill " + std::to_string(k));
+  }
+  EXPECT_GE(hit_write, 1) << "no kill landed inside the write";
+}
+
+TEST_F(Interrupt, DuringTheRadiateWriteLeavesTheResultUntouched) {
+  // radiate copies the whole result (here 1 800 patches, a 26 MB matrix) into
+  // a temporary with /radiation added and renames it over the result.
+  std::string scene = plates(30);
+  const std::string radiative = "emissivity: 0.8, temperature: ";
+  scene.replace(scene.find("patches: [30, 30]}"), 0, radiative + "400, ");
+  scene.replace(scene.rfind("patches: [30, 30]}"), 0, radiative + "300, ");
+  scene += "ambient_temperature: 0\n";
+  const std::string yaml = write("plates.yaml", scene);
+  Outcome made = wait_for(spawn({"run", yaml, "-o", path("out.h5"), "-q", "--order", "1"}));
+  ASSERT_EQ(made.status, 0) << made.log;
+  const std::string before = slurp(path("out.h5"));
+
+  int hit_write = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int sig = k % 2 ? SIGTERM : SIGINT;
+    const pid_t pid = spawn({"radiate", path("out.h5"), "-q"});
+    const auto give_up = Clock::now() + std::chrono::seconds(60);
+    while (temporaries().empty() && Clock::now() < give_up)
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    kill(pid, sig);
+    const Outcome o = wait_for(pid);
+    EXPECT_TRUE(temporaries().empty()) << "kill " << k << ": left " << temporaries().front();
+    const std::string after = slurp(path("out.h5"));
+    if (after != before) {  // the rename came first: radiate completed
+      EXPECT_TRUE(o.exited && o.status == 0) << "kill " << k << ": file changed\n" << o.log;
+      std::ofstream(path("out.h5"), std::ios::binary) << before;
+      continue;
+    }
+    EXPECT_TRUE(o.exited) << o.log;
+    EXPECT_EQ(o.status, 128 + sig) << o.log;
+    if (o.log.find("interrupted while writing") != std::string::npos) ++hit_write;
   }
   EXPECT_GE(hit_write, 1) << "no kill landed inside the write";
 }
