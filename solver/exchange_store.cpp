@@ -12,23 +12,23 @@ namespace vfs {
 // page is first touched by the thread that computes its row, in parallel,
 // rather than all of them by one zeroing pass up front — in huge pages.
 DenseExchange::DenseExchange(int64_t n)
-    : n_(n), S_(n, n), err_(new float[size_t(n * (n + 1) / 2)]) {
+    : n_(n), S_(n, n), err_(new EstimateCode[size_t(n * (n + 1) / 2)]) {
   advise_huge_pages(S_.data(), size_t(n) * size_t(n) * sizeof(double));
-  advise_huge_pages(err_.get(), size_t(n * (n + 1) / 2) * sizeof(float));
+  advise_huge_pages(err_.get(), size_t(n * (n + 1) / 2) * sizeof(EstimateCode));
 }
 
 UpperRowSink DenseExchange::sink() {
   return [this](int64_t i, std::span<const UpperEntry> upper) {
-    float* e = err_.get() + index(i, i);
+    EstimateCode* e = err_.get() + index(i, i);
     double* row = S_.data() + i * n_;
     int64_t j = i;
     for (const UpperEntry& u : upper) {
-      for (; j < u.j; ++j) row[j] = 0.0, e[j - i] = 0.0f;
+      for (; j < u.j; ++j) row[j] = 0.0, e[j - i] = 0;
       row[j] = u.exchange;
-      e[j - i] = float(u.error);
+      e[j - i] = encode_estimate(u.error);
       ++j;
     }
-    for (; j < n_; ++j) row[j] = 0.0, e[j - i] = 0.0f;
+    for (; j < n_; ++j) row[j] = 0.0, e[j - i] = 0;
   };
 }
 
@@ -44,8 +44,8 @@ void DenseExchange::finish_assembly() {
 }
 
 void DenseExchange::add_error(int64_t i, int64_t j, double e) {
-  float& x = err_[index(i, j)];
-  x = float(double(x) + e);
+  EstimateCode& x = err_[index(i, j)];
+  x = encode_estimate(decode_estimate(x) + e);
 }
 
 RowSource DenseExchange::error_view_factors(const std::vector<double>& area) const {
@@ -54,7 +54,7 @@ RowSource DenseExchange::error_view_factors(const std::vector<double>& area) con
   const int64_t n = n_;
   src.fill = [err = err_, area, n](int64_t i, double* out) {
     const auto at = [&](int64_t a, int64_t b) { return err[a * n - a * (a - 1) / 2 + (b - a)]; };
-    for (int64_t j = 0; j < n; ++j) out[j] = double(j >= i ? at(i, j) : at(j, i)) / area[i];
+    for (int64_t j = 0; j < n; ++j) out[j] = decode_estimate(j >= i ? at(i, j) : at(j, i)) / area[i];
   };
   return src;
 }

@@ -4,8 +4,10 @@
 // each row once) and then offer S as a matrix the enclosure rules work on.
 //
 // Dense: S as a full N × N matrix (it becomes F in place) and the error
-// estimates as the packed upper triangle in float32 — a quarter of the
-// dense matrix — so the peak stays near 1.25 × 8N² bytes.
+// estimates as the packed upper triangle in 16-bit codes rounded up
+// (solver/estimate_code.h) — an eighth of the dense matrix — so the peak
+// stays near 1.125 × 8N² bytes, and fresh memory (which this machine zeroes
+// slowly on first touch) is that much less.
 // Sparse: the upper rows as they come, then S and the error estimates as CSR
 // with the same structure: memory O(nnz + N), never N².
 #include <memory>
@@ -15,6 +17,7 @@
 
 #include "io/result.h"
 #include "solver/assemble.h"
+#include "solver/estimate_code.h"
 #include "solver/triangle_row_blocks.h"
 
 namespace vfs {
@@ -44,7 +47,7 @@ class DenseExchange {
   int64_t index(int64_t i, int64_t j) const { return i * n_ - i * (i - 1) / 2 + (j - i); }
   int64_t n_;
   RowMatrix S_;
-  std::shared_ptr<float[]> err_;  // packed upper triangle, row by row
+  std::shared_ptr<EstimateCode[]> err_;  // packed upper triangle, row by row
 };
 
 class SparseExchange {
@@ -72,9 +75,9 @@ class SparseExchange {
 template <class Fn>
 void DenseExchange::for_each_upper_error(Fn&& f) const {
   for (int64_t i = 0; i < n_; ++i) {
-    const float* row = err_.get() + index(i, i);
+    const EstimateCode* row = err_.get() + index(i, i);
     for (int64_t j = i; j < n_; ++j)
-      if (row[j - i] != 0.0f) f(i, j, double(row[j - i]));
+      if (row[j - i] != 0) f(i, j, decode_estimate(row[j - i]));
   }
 }
 
@@ -89,11 +92,11 @@ std::vector<double> DenseExchange::error_row_sums(Fn&& f) const {
     const int thread = omp_get_thread_num();
     double* col = part.data() + size_t(b) * size_t(n_);
     for (int64_t r = start[b]; r < start[b + 1]; ++r) {
-      const float* row = err_.get() + index(r, r);
+      const EstimateCode* row = err_.get() + index(r, r);
       double s = 0.0;
       for (int64_t j = r; j < n_; ++j) {
-        if (row[j - r] == 0.0f) continue;
-        const double e = double(row[j - r]);
+        if (row[j - r] == 0) continue;
+        const double e = decode_estimate(row[j - r]);
         s += e;
         if (j != r) col[j] += e;
         f(thread, r, j, e);

@@ -19,8 +19,8 @@ struct ResourceEstimate {
 };
 
 // Dense N x N matrices of 8-byte entries held at the peak of a dense run:
-// the view factors, their error estimates as a packed float32 triangle, and
-// some slack for the write.
+// the view factors, their error estimates as a packed triangle of 16-bit
+// codes (an eighth), and slack for the write.
 constexpr double kDenseMatricesAtPeak = 1.5;
 
 // `sparse`: CSR storage, whose memory grows with the non-zeros, not N²; the

@@ -9,6 +9,7 @@
 #include "geometry/rectangle.h"
 #include "io/scene.h"
 #include "solver/compute.h"
+#include "solver/estimate_code.h"
 #include "solver/gauss_legendre.h"
 #include "solver/pair_integrator.h"
 #include "solver/point_to_region.h"
@@ -105,6 +106,24 @@ surfaces:
     patches: [2, 4]
 )",
                      "test.yaml");
+}
+
+// The dense store keeps estimates in 16 bits: never below the computed
+// estimate, at most 2⁻⁷ above it, order kept, zero exact.
+TEST(EstimateCode, RoundsUpByLessThanOnePartIn128) {
+  EXPECT_EQ(vfs::decode_estimate(vfs::encode_estimate(0.0)), 0.0);
+  double previous = 0.0;
+  for (double e = 1e-300; e < 1e40; e *= 1.0 + std::numbers::pi / 97) {
+    const double back = vfs::decode_estimate(vfs::encode_estimate(e));
+    ASSERT_GE(back, e) << e;
+    if (e >= 1e-38 && e <= 3e38) ASSERT_LE(back, e * (1.0 + 1.0 / 128)) << e;
+    ASSERT_GE(back, previous) << e;
+    previous = back;
+  }
+  EXPECT_TRUE(std::isinf(vfs::decode_estimate(vfs::encode_estimate(1e300))));
+  const float f = 3.0e-7f;  // a code's value is its own code
+  const double c = vfs::decode_estimate(vfs::encode_estimate(f));
+  EXPECT_EQ(vfs::decode_estimate(vfs::encode_estimate(c)), c);
 }
 
 TEST(Assembly, ReciprocityHoldsByConstruction) {
