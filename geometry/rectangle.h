@@ -11,6 +11,7 @@ class Rectangle final : public Shape {
   double area() const override;
   bool planar() const override { return true; }
   bool hull_is_corners() const override { return true; }
+  bool affine() const override { return true; }
   Bounds bounds(const ParamBox& box) const override;
   NormalCone normal_cone(const ParamBox& box) const override;
   bool blocks_segment(const Vec3& p, const Vec3& q) const override;

@@ -50,6 +50,9 @@ class Shape {
   // four corner points (affine and bilinear maps): lets the solver bound a
   // region by 4 points instead of its bounding box.
   virtual bool hull_is_corners() const { return false; }
+  // True when the map is affine (x_u and x_v constant): a patch's area and
+  // centroid then follow from its box in closed form.
+  virtual bool affine() const { return false; }
   // Conservative bounds of the image of `box`.
   virtual Bounds bounds(const ParamBox& box) const;
   // A ball (centre, radius) containing the image of `box`; by default the

@@ -7,23 +7,30 @@ namespace vfs {
 namespace {
 
 void measure(const Shape& shape, double sign, const ParamBox& box, Patch& p) {
-  // 24-point Gauss per direction: the parametrisations are smooth on a patch,
-  // so area and centroid come out to round-off.
-  const GaussRule& g = gauss_legendre(24);
-  double area = 0.0;
-  Vec3 moment = Vec3::Zero();
-  for (int a = 0; a < 24; ++a)
-    for (int b = 0; b < 24; ++b) {
-      const SurfacePoint s = shape.eval(box.u0 + g.x[a] * box.du(), box.v0 + g.x[b] * box.dv());
-      const double dA = g.w[a] * g.w[b] * s.xu.cross(s.xv).norm();
-      area += dA;
-      moment += dA * s.x;
-    }
-  area *= box.du() * box.dv();
-  moment *= box.du() * box.dv();
-  p.area = area;
-  p.centroid = area > 0 ? Vec3(moment / area) : shape.eval(0.5 * (box.u0 + box.u1), 0.5 * (box.v0 + box.v1)).x;
   const SurfacePoint c = shape.eval(0.5 * (box.u0 + box.u1), 0.5 * (box.v0 + box.v1));
+  if (shape.affine()) {
+    // Constant Jacobian: what 24 × 24 points would sum to, without the 576
+    // evaluations per patch (0.14 s of CPU on the cube 40 × 40).
+    p.area = c.xu.cross(c.xv).norm() * box.du() * box.dv();
+    p.centroid = c.x;
+  } else {
+    // 24-point Gauss per direction: the parametrisations are smooth on a
+    // patch, so area and centroid come out to round-off.
+    const GaussRule& g = gauss_legendre(24);
+    double area = 0.0;
+    Vec3 moment = Vec3::Zero();
+    for (int a = 0; a < 24; ++a)
+      for (int b = 0; b < 24; ++b) {
+        const SurfacePoint s = shape.eval(box.u0 + g.x[a] * box.du(), box.v0 + g.x[b] * box.dv());
+        const double dA = g.w[a] * g.w[b] * s.xu.cross(s.xv).norm();
+        area += dA;
+        moment += dA * s.x;
+      }
+    area *= box.du() * box.dv();
+    moment *= box.du() * box.dv();
+    p.area = area;
+    p.centroid = area > 0 ? Vec3(moment / area) : c.x;
+  }
   const Vec3 n = sign * c.xu.cross(c.xv);
   p.normal = n.norm() > 0 ? Vec3(n.normalized()) : p.region.cone.axis.normalized();
 }
