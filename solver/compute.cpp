@@ -162,7 +162,8 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   std::vector<double> row = row_sums(S);
   std::vector<double> s_sums = row;  // Σ_j S_ij: closure scaling's first product
   // One pass over the estimates: their row sums, the worst one, and the
-  // surface pairs with an entry above its budget (before dropping adds to them).
+  // surface pairs with an entry above its budget (before dropping adds to
+  // them; above what the store's rounding up can make of an estimate within it).
   // Per thread: the worst estimate and the hard surface pairs (a max and a
   // set union: the same whichever thread saw which entry).
   const int threads = omp_get_max_threads();
@@ -172,7 +173,7 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
     const size_t t = size_t(thread);
     const double a = std::min(area[i], area[j]);
     worst[t] = std::max(worst[t], e / a);
-    if (s.order == 0 && e > 0.25 * s.tolerance * a)
+    if (s.order == 0 && e > 0.25 * s.tolerance * a * Store::kStoredAbove)
       hard[t].insert({layout.patches[i].surface, layout.patches[j].surface});
   });
   std::set<std::pair<int, int>> hard_pairs;

@@ -25,6 +25,8 @@ namespace vfs {
 class DenseExchange {
  public:
   using Matrix = RowMatrix;
+  // A stored estimate is below this factor times the computed one (16-bit codes).
+  static constexpr double kStoredAbove = 1.0 + 1.0 / 128;
   explicit DenseExchange(int64_t n);
   UpperRowSink sink();  // writes the upper triangle only (contiguous rows)
   void finish_assembly();  // mirrors it into the lower triangle, in tiles
@@ -53,6 +55,7 @@ class DenseExchange {
 class SparseExchange {
  public:
   using Matrix = SparseRowMatrix;
+  static constexpr double kStoredAbove = 1.0;  // estimates kept as computed
   explicit SparseExchange(int64_t n) : rows_(n) {}
   UpperRowSink sink();
   // Mirrors the upper rows into full symmetric CSR (S and its estimates).
