@@ -65,9 +65,19 @@ AssemblyCounts assemble(const Scene& scene, const PatchLayout& layout,
           stopped = true;
           break;
         }
-        if (P[j].surface == P[i].surface && !self_view) continue;
-        if (j == i && P[i].region.planar) continue;  // a flat patch never sees itself
+        if (P[j].surface == P[i].surface && !self_view) {
+          // Patches of a surface that cannot see itself (flat or convex):
+          // the rest of this surface's run is culled at once.
+          const int t = P[i].surface, end = layout.first_patch[t] + layout.patch_count[t];
+          pairs += end - j, culled += end - j;
+          j = end - 1;
+          continue;
+        }
         ++pairs;
+        if (j == i && P[i].region.planar) {  // a flat patch never sees itself
+          ++culled;
+          continue;
+        }
         // Whole planar surfaces facing away from each other: culled by table.
         const SurfaceFacing sf = far.facing(P[i].surface, P[j].surface);
         if (sf == SurfaceFacing::none) {

@@ -73,6 +73,20 @@ TEST(FarField, BoxSeenFromOutsideIsCulledEntirely) {
   EXPECT_EQ(r.view_factors.cwiseAbs().maxCoeff(), 0.0);
 }
 
+// Every unordered pair i <= j is counted once; inside a closed cube the
+// culled ones are exactly the pairs within one face (a patch with itself
+// included): every pair of patches on different faces faces the other.
+TEST(FarField, CountsEveryPairAndCullsExactlyTheSameFacePairs) {
+  const int n = 3, per_face = n * n, N = 6 * per_face;
+  const Scene scene = parse_scene(box(n, false), "box.yaml");
+  ComputeOptions opt;
+  opt.solver = scene.solver;
+  ComputeReport rep;
+  const ViewFactorResult r = compute_view_factors(scene, opt, &rep);
+  EXPECT_EQ(r.pairs, int64_t(N) * (N + 1) / 2);
+  EXPECT_EQ(rep.pairs_culled, 6 * int64_t(per_face) * (per_face + 1) / 2);
+}
+
 // The batched far kernel against the pairwise one, on point sets of facing
 // patches (all cosines positive), for runs cut at every offset: each pair's
 // value must not depend on where its run starts or ends (bit for bit), so
