@@ -79,24 +79,38 @@ std::set<std::string> slow_or_loose() {
 INSTANTIATE_TEST_SUITE_P(Shared, TightValidationCase, ::testing::ValuesIn(scenes(slow_or_loose())),
                          case_name);
 
-// Finer patch grids (every surface's grid × 2, × 3): surface-level checks,
-// with every patch pair — rim-sharing wall/disk pairs, neighbouring wall
-// patches, each patch's self-view — inside the budget. The cases that take
-// about a second or less at × 2 (`vfsolve validate --refine 2`, docs/accuracy.md).
-const std::vector<std::string> kRefinedFast = {
-    "cases/par_rect_1x1_c1.yaml",      "cases/par_rect_1x1_c0.1.yaml",    "cases/perp_common_1_1_1.yaml",
-    "cases/perp_offset_vertical.yaml", "cases/coax_squares_1_2_h1.yaml",  "cases/disk_disk_1_2_h1.yaml",
-    "cases/disk_to_annulus.yaml",      "cases/tetra_face_to_face.yaml",   "cases/hemisphere_to_base.yaml",
-    "cases/hemisphere_to_itself.yaml", "cases/derived_cube_3x3.yaml",     "cases/cyl_base_to_base.yaml",
-    "cases/cyl_base_to_lateral.yaml",  "cases/cyl_lateral_to_base.yaml", "cases/cyl_lateral_to_lateral.yaml",
-    "cases/sphere_to_disk_coaxial.yaml", "cases/sphere_to_square_centered_seed.yaml"};
+// Finer patch grids (every surface's grid × 2): surface-level checks, with
+// every patch pair — rim-sharing wall/disk pairs, neighbouring wall
+// patches, each patch's self-view — inside the budget. Every case whose
+// pairs are unobstructed runs at × 2 and 1e-6; the obstructed ones (a
+// sphere shadowing a plate, concentric cylinders and spheres) take minutes
+// refined and are in `vfsolve validate --refine 2` (docs/accuracy.md).
+const std::set<std::string> kObstructed = {
+    "cases/sphere_to_cube_face.yaml",         "cases/conc_cyl_inner_to_outer.yaml",
+    "cases/conc_cyl_outer_to_outer.yaml",     "cases/conc_spheres_inner_to_outer.yaml",
+    "cases/conc_spheres_outer_to_inner.yaml", "cases/conc_spheres_outer_to_outer.yaml"};
+// × 2 at 1e-8 for all of them (0.001–1.2 s each at load 4) except the four
+// closed-cylinder cases, one scene with different checks, 2 s each: two of
+// them run at × 2 and 1e-8 below (kClosedCylinder: the same patch pairs),
+// the other two (cyl_base_to_base, cyl_lateral_to_base) only at 1e-6.
+std::set<std::string> refined_tight_leave_out() {
+  std::set<std::string> s = kObstructed;
+  s.insert({"cases/cyl_base_to_base.yaml", "cases/cyl_lateral_to_base.yaml", "cases/cyl_base_to_lateral.yaml",
+            "cases/cyl_lateral_to_lateral.yaml"});
+  return s;
+}
 // The closed cylinder (touching rims, concave neighbours) also at 1e-8 and × 3.
 const std::vector<std::string> kClosedCylinder = {"cases/cyl_base_to_lateral.yaml",
                                                   "cases/cyl_lateral_to_lateral.yaml"};
 
 class RefinedValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedValidationCase, GridTimes2At1e6) { expect_within(GetParam(), 1e-6, 2); }
-INSTANTIATE_TEST_SUITE_P(Shared, RefinedValidationCase, ::testing::ValuesIn(kRefinedFast), case_name);
+INSTANTIATE_TEST_SUITE_P(Shared, RefinedValidationCase, ::testing::ValuesIn(scenes(kObstructed)), case_name);
+
+class RefinedTightValidationCase : public ::testing::TestWithParam<std::string> {};
+TEST_P(RefinedTightValidationCase, GridTimes2At1e8) { expect_within(GetParam(), 1e-8, 2); }
+INSTANTIATE_TEST_SUITE_P(Shared, RefinedTightValidationCase,
+                         ::testing::ValuesIn(scenes(refined_tight_leave_out())), case_name);
 
 class RefinedCylinderCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedCylinderCase, GridTimes2At1e8) { expect_within(GetParam(), 1e-8, 2); }
