@@ -498,6 +498,28 @@ struct Recursion {
     return spent + run_contour(c2, inner, kind, std::max(budget - spent, 0.5 * budget), depth + 1);
   }
 
+  // Touching pairs seen whole: which side is the inner one. The outer
+  // integrand is singular along the contact; where the contact is a whole
+  // edge of the outer box (a wall quarter's rim on the lid it stands on)
+  // cells graded towards that edge resolve it, where it ends inside an edge
+  // (the whole lid, touched by a quarter of its rim) the ends need grading
+  // in both directions too (a frustum's top lid with a quarter of the wall:
+  // 1.9 s at 1e-8, 0.03 s the other way round). So take the orientation
+  // whose first nested pair (n, n + 2) is the better resolved; the larger
+  // side inner where they tie.
+  bool touching_inner_is_b(const Region& a, const Region& b, double budget) {
+    PairEstimate e;
+    const int n = kStartContourOrder;
+    const double ab = std::abs(contour_pair(a, b, Inner::whole, n, budget, e.evaluations) -
+                               contour_pair(a, b, Inner::whole, n + 2, budget, e.evaluations));
+    const double ba = std::abs(contour_pair(b, a, Inner::whole, n, budget, e.evaluations) -
+                               contour_pair(b, a, Inner::whole, n + 2, budget, e.evaluations));
+    work += kContourCost * e.evaluations;
+    total.evaluations += e.evaluations;
+    if (ab == ba) return b.area >= a.area;
+    return ab < ba;
+  }
+
   void run(const Region& a, const Region& b, double budget, int depth, int touching_depth) {
     Facing facing;
     Sight sight(a, b);
@@ -513,7 +535,7 @@ struct Recursion {
       if (ab && ba) {
         plan.smooth = true;
         if (bound <= 0 || rule_order(a, b, bound, budget) > kMaxSmoothOrder) {
-          const bool inner_is_b = b.area >= a.area;
+          const bool inner_is_b = bound <= 0 ? touching_inner_is_b(a, b, budget) : b.area >= a.area;
           return void(run_contour(inner_is_b ? a : b, inner_is_b ? b : a, Inner::whole, budget, 0));
         }
       } else if (!plan.smooth || bound <= 0) {
