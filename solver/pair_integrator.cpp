@@ -619,6 +619,19 @@ struct Recursion {
       lo = hi;
       hi = pair_at_order(a, b, plan, order + step, e.evaluations);
     }
+    // Smooth pairs of curved patches: the rule takes physical lengths, but
+    // along an arc the map itself limits the integrand's analyticity in the
+    // parameter (a wedge of a quarter turn near a disk's centre, 1.1 from
+    // its partner: order 3 off by 1.3e-6 relative where the rule promised
+    // 1e-7). Raise the order up to the cap before splitting, which only
+    // halves the arc while the budget halves too (120° and 180° sectors of
+    // coaxial disks at h = 1: the work cap on 4 pairs, 57 s, uncertified).
+    while (plan.smooth && std::abs(hi - lo) > budget && order + 2 * step <= kMaxSmoothOrder &&
+           !(a.planar && b.planar && is_polygon(a) && is_polygon(b))) {
+      order += step;
+      lo = hi;
+      hi = pair_at_order(a, b, plan, order + step, e.evaluations);
+    }
     e.value = hi;
     // The nested difference bounds a smooth pair's error well. Kinks left in
     // a partly back-facing pair's outer integrand make convergence uneven
