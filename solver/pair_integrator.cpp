@@ -390,6 +390,15 @@ struct Recursion {
     }
     Unresolved parts;
     bool have_parts = false;
+    // A touching cell long along the contact (the strip that grading across
+    // a shared edge leaves) holds the contact's end points too, where the
+    // integrand varies on the strip's width: Gauss along its length misses
+    // them and two orders agree falsely (30° shared edge, 1 × 0.5 plates: a
+    // 1.5e-5-wide strip off by 7e-12 with orders 8 and 10 9.8e-13 apart).
+    // Keep touching cells within 4 : 1, so the ends are graded in both
+    // directions.
+    const bool sliver_at_contact =
+        gap <= 0 && std::max(outer.len_u, outer.len_v) > 4 * std::min(outer.len_u, outer.len_v);
     if (n <= kMaxExactOrder) {
       PairEstimate e;
       const double lo = exact_inner_pair(outer, poly, n, e.evaluations);
@@ -398,7 +407,7 @@ struct Recursion {
       work += kExactCost * e.evaluations;
       e.value = hi;
       e.error = std::abs(hi - lo);
-      if (e.error <= budget || !may_split) {
+      if ((e.error <= budget && !sliver_at_contact) || !may_split) {
         e.hard = e.error > budget;
         total.add(e);
         return;
@@ -433,6 +442,12 @@ struct Recursion {
         c1 = make_region(*outer.shape, outer.sign, x);
         c2 = make_region(*outer.shape, outer.sign, y);
       }
+    } else if (sliver_at_contact) {
+      ParamBox x = outer.box, y = outer.box;
+      if (outer.len_u >= outer.len_v) x.u1 = y.u0 = 0.5 * (x.u0 + x.u1);
+      else x.v1 = y.v0 = 0.5 * (x.v0 + x.v1);
+      c1 = make_region(*outer.shape, outer.sign, x);
+      c2 = make_region(*outer.shape, outer.sign, y);
     } else {
       split_away_from(outer, inner, c1, c2);
     }
