@@ -1,0 +1,455 @@
+// Hard unobstructed pairs beyond the shared validation suite, with patch
+// grids: each value against an independent reference
+// (tests/hard_pair_references.h: catalogue closed forms in long double,
+// view-factor algebra, or a 1-D reduction integrated in long double), at
+// tolerances 1e-6 and 1e-8 on the raw integration (no enforcement). Every
+// entry finite and in [0, 1]; every checked estimate at least the error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "io/scene.h"
+#include "solver/compute.h"
+#include "tests/hard_pair_references.h"
+
+namespace vfs {
+namespace {
+
+using reference::LD;
+using reference::kPi;
+
+// Every scene here is unobstructed (convex enclosures, pairs of convex or
+// planar surfaces): the solver must see that and integrate without rays.
+ViewFactorResult solve(const std::string& yaml, double tol) {
+  ComputeOptions opt;
+  opt.solver.tolerance = tol;
+  opt.solver.enforce = Enforce::none;  // the raw integration is what the tolerance promises
+  ComputeReport report;
+  ViewFactorResult r = compute_view_factors(parse_scene(yaml, "inline.yaml"), opt, &report);
+  EXPECT_FALSE(report.obstruction_computed);
+  return r;
+}
+
+void expect_sane(const ViewFactorResult& r) {
+  for (int64_t i = 0; i < r.view_factors.rows(); ++i)
+    for (int64_t j = 0; j < r.view_factors.cols(); ++j) {
+      const double f = r.view_factors(i, j), e = r.error_estimates(i, j);
+      ASSERT_TRUE(std::isfinite(f) && std::isfinite(e)) << i << "," << j;
+      ASSERT_GE(f, 0.0) << i << "," << j;
+      ASSERT_LE(f, 1.0) << i << "," << j;
+      ASSERT_GE(e, 0.0) << i << "," << j;
+    }
+}
+
+// Patch entry i → j.
+void expect_entry(const ViewFactorResult& r, int64_t i, int64_t j, LD exact, double tol) {
+  const double err = std::abs(r.view_factors(i, j) - double(exact));
+  EXPECT_LE(err, tol) << i << " -> " << j << ": " << r.view_factors(i, j) << " exact " << double(exact);
+  EXPECT_GE(r.error_estimates(i, j), err) << i << " -> " << j << ": estimate below the error";
+}
+
+// Patch i → every patch of surface t (a row's share), its estimate the
+// sum of the entries' estimates.
+void expect_patch_to_surface(const ViewFactorResult& r, int64_t i, int t, LD exact, double tol) {
+  double f = 0, est = 0;
+  for (int64_t j = r.first_patch[t]; j < r.first_patch[t] + r.patch_count[t]; ++j)
+    f += r.view_factors(i, j), est += r.error_estimates(i, j);
+  const double err = std::abs(f - double(exact));
+  EXPECT_LE(err, tol) << i << " -> surface " << t << ": " << f << " exact " << double(exact);
+  EXPECT_GE(est, err) << i << " -> surface " << t << ": estimate below the error";
+}
+
+// Surface s → t, the estimate area-weighted like the factor.
+void expect_surface(const ViewFactorResult& r, int s, int t, LD exact, double tol) {
+  const double err = std::abs(r.surface_view_factors(s, t) - double(exact));
+  EXPECT_LE(err, tol) << s << " -> " << t << ": " << r.surface_view_factors(s, t) << " exact "
+                      << double(exact);
+  double est = 0, area = 0;
+  for (int64_t i = r.first_patch[s]; i < r.first_patch[s] + r.patch_count[s]; ++i) {
+    area += r.patch_area[i];
+    for (int64_t j = r.first_patch[t]; j < r.first_patch[t] + r.patch_count[t]; ++j)
+      est += r.patch_area[i] * r.error_estimates(i, j);
+  }
+  EXPECT_GE(est / area, err) << s << " -> " << t << ": estimate below the error";
+}
+
+std::string num(LD x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", double(x));
+  return buf;
+}
+
+class HardPairs : public ::testing::TestWithParam<double> {};
+
+// The references themselves against catalogue values (Howell C-11, C-14 and
+// the shared suite's stored digits), so that a wrong sign or factor in a
+// general formula cannot pass as a solver error.
+TEST(HardPairReferences, MatchCatalogueValues) {
+  using namespace reference;
+  EXPECT_NEAR(double(parallel_exchange(0, 1, 0, 1, 0, 1, 0, 1, 1)), 0.19982489569838738, 1e-16);
+  EXPECT_NEAR(double(parallel_exchange(0, 1, 0, 1, 1, 2, 0, 1, 1)), 0.086050489152327335, 1e-16);
+  EXPECT_NEAR(double(parallel_exchange(0, 1, 0, 1, -0.5L, 1.5L, -0.5L, 1.5L, 1)), 0.51765307951553390,
+              1e-16);
+  EXPECT_NEAR(double(perpendicular_exchange(0, 1, 0, 1, 0, 1, 0, 1)), 0.20004377607540315, 1e-16);
+  EXPECT_NEAR(double(perpendicular_exchange(0, 2, 0, 1, 0, 1, 0, 1) / 2), 0.11642630139768094, 1e-16);
+  EXPECT_NEAR(double(perpendicular_exchange(0, 1, 0, 1, 0, 1, 0.5L, 1.5L)), 0.076136640422677841, 1e-16);
+  // The shared-edge reduction at 90° is the perpendicular closed form.
+  EXPECT_NEAR(double(shared_edge_plates(1, 1, 1, kPi / 2)), 0.20004377607540315, 1e-16);
+  EXPECT_NEAR(double(shared_edge_plates(1, 2, 1, kPi / 2)), 0.11642630139768094, 1e-16);
+  EXPECT_NEAR(double(shared_edge_plates(1, 1, 0.5L, kPi / 6)), double(shared_edge_plates(1, 1, 0.5L, kPi / 6, 32, 30)),
+              1e-17);
+}
+
+// Inside a sphere every kernel value is 1/(4πR²): F_ij = A_j/(4πR²) for
+// every i and j, i = j included, whatever the grid. Odd grids put patch
+// edges off the axis's symmetry planes; the axis is tilted.
+TEST_P(HardPairs, InsideASphereOddGrid) {
+  const double tol = GetParam();
+  const int nu = 3, nv = 7;
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: s, type: sphere, center: [0.3, -0.2, 0.1], radius: 2, axis: [0, 0.6, 0.8], flip: true, patches: [3, 7]}
+)",
+                                   tol);
+  expect_sane(r);
+  for (int64_t i = 0; i < nu * nv; ++i)
+    for (int64_t j = 0; j < nu * nv; ++j) {
+      const int band = int(j % nu);
+      // A_j / (4πR²) = (cos θa − cos θb) Δφ / (4π), Δφ = 2π/nv.
+      const LD exact = (std::cos(kPi * band / nu) - std::cos(kPi * (band + 1) / nu)) / (2 * nv);
+      expect_entry(r, i, j, exact, tol);
+    }
+}
+
+// The inside of a spherical cap closed by its lid (a convex enclosure):
+// cap patch → cap patch = A_j/(4πR²) as inside the whole sphere; each cap
+// patch's row is then 1 with the lid taking (1 + cos θ0)/2; each lid patch
+// sees only the cap. A cap above and one below a hemisphere.
+void expect_cap_and_lid(double theta0_deg, double tol) {
+  const LD t0 = theta0_deg * kPi / 180, R = 1.5L;
+  const std::string yaml = R"(
+surfaces:
+  - {name: cap, type: sphere, center: [0, 0, 0], radius: 1.5, theta: [0, )" +
+                           num(theta0_deg) + R"(], flip: true, patches: [3, 5]}
+  - {name: lid, type: disk, center: [0, 0, )" + num(R * std::cos(t0)) +
+                           R"(], normal: [0, 0, 1], radius: )" + num(R * std::sin(t0)) +
+                           R"(, patches: [2, 3]}
+)";
+  const ViewFactorResult r = solve(yaml, tol);
+  expect_sane(r);
+  for (int64_t i = 0; i < 15; ++i) {
+    for (int64_t j = 0; j < 15; ++j) {
+      const int band = int(j % 3);
+      const LD exact = (std::cos(t0 * band / 3) - std::cos(t0 * (band + 1) / 3)) / 10;
+      expect_entry(r, i, j, exact, tol);
+    }
+    expect_patch_to_surface(r, i, 1, 0.5L * (1 + std::cos(t0)), tol);
+  }
+  for (int64_t i = 15; i < 21; ++i) expect_patch_to_surface(r, i, 0, 1, tol);
+}
+TEST_P(HardPairs, SphericalCapOf60DegreesAndItsLid) { expect_cap_and_lid(60, GetParam()); }
+TEST_P(HardPairs, SphericalCapOf120DegreesAndItsLid) { expect_cap_and_lid(120, GetParam()); }
+
+// The inside of a cone closed by its base disk: the base sees only the
+// cone (F = 1, each base patch), so F(cone → base) = A_base/A_cone = R/ℓ
+// (ℓ the slant height) and the cone sees itself with the rest, 1 − R/ℓ.
+TEST_P(HardPairs, InsideAConeWithItsBase) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: cone, type: cone, center: [0, 0, 0], axis: [0, 0, 1], height: 2, base_radius: 1, top_radius: 0, flip: true, patches: [2, 3]}
+  - {name: base, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [1, 2]}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD ratio = 1 / std::sqrt(5.0L);  // R/ℓ, ℓ = √(1 + 2²)
+  expect_surface(r, 0, 1, ratio, tol);
+  expect_surface(r, 0, 0, 1 - ratio, tol);
+  for (int64_t i = 6; i < 8; ++i) expect_patch_to_surface(r, i, 0, 1, tol);
+}
+
+// A frustum closed by both end disks: bottom → top is the coaxial-disk
+// closed form; the rest follows by closure and reciprocity. The lids'
+// sectors (3 and 2) do not line up: such disk pairs once split to the
+// work cap (docs/accuracy.md).
+TEST_P(HardPairs, InsideAFrustumWithBothLids) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: wall, type: cone, center: [0, 0, 0], axis: [0, 0, 1], height: 1, base_radius: 1, top_radius: 0.5, flip: true, patches: [2, 2]}
+  - {name: bottom, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [1, 3]}
+  - {name: top, type: disk, center: [0, 0, 1], normal: [0, 0, -1], radius: 0.5, patches: [1, 2]}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD a_b = kPi, a_t = kPi / 4, a_w = kPi * 1.5L * std::sqrt(1.25L);
+  const LD bt = reference::coaxial_disks(1, 0.5L, 1), tb = a_b * bt / a_t;
+  const LD wb = a_b * (1 - bt) / a_w, wt = a_t * (1 - tb) / a_w;
+  expect_surface(r, 1, 2, bt, tol);
+  expect_surface(r, 1, 0, 1 - bt, tol);
+  expect_surface(r, 2, 1, tb, tol);
+  expect_surface(r, 2, 0, 1 - tb, tol);
+  expect_surface(r, 0, 1, wb, tol);
+  expect_surface(r, 0, 2, wt, tol);
+  expect_surface(r, 0, 0, 1 - wb - wt, tol);
+}
+
+// A sphere resting on a disk (touching at the disk's centre): sphere →
+// coaxial disk in closed form with h = R, the disk's factor by reciprocity.
+// One patch each (the whole sphere's exact view from the disk); with patch
+// grids the touching sphere pieces are not certified yet (docs/accuracy.md).
+void expect_tangent_sphere(const std::string& ball_grid, const std::string& disk_grid, double a,
+                           double tol) {
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: ball, type: sphere, center: [0, 0, 1], radius: 1, patches: )" + ball_grid + R"(}
+  - {name: floor, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: )" + num(a) +
+                                       ", patches: " + disk_grid + R"(}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD f = reference::sphere_to_disk(a, 1);
+  expect_surface(r, 0, 1, f, tol);
+  expect_surface(r, 1, 0, 4 * f / (LD(a) * a), tol);  // A_ball/A_disk = 4/a²
+}
+TEST_P(HardPairs, SphereTouchingADisk) { expect_tangent_sphere("[1, 1]", "[1, 1]", 3, GetParam()); }
+TEST_P(HardPairs, SphereTouchingALargeDisk) { expect_tangent_sphere("[1, 1]", "[1, 1]", 1e3, GetParam()); }
+
+// Coaxial unit disks at gap 1e-3, one patch each.
+TEST_P(HardPairs, CoaxialDisksAtGap1e3) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: a, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1}
+  - {name: b, type: disk, center: [0, 0, 0.001], normal: [0, 0, -1], radius: 1}
+)",
+                                   tol);
+  expect_sane(r);
+  expect_surface(r, 0, 1, reference::coaxial_disks(1, 1, 1e-3L), tol);
+}
+
+// An axis-aligned patch of the unit cube: the axis it is normal to, that
+// coordinate, and its intervals along the two other axes (in axis order).
+struct CubePatch {
+  int axis;
+  LD c;
+  LD lo[3], hi[3];
+};
+
+// F between two inward-facing patches of the unit cube, by the general
+// parallel or perpendicular closed form.
+LD cube_patch_factor(const CubePatch& p, const CubePatch& q) {
+  const LD area = [&] {
+    LD a = 1;
+    for (int k = 0; k < 3; ++k)
+      if (k != p.axis) a *= p.hi[k] - p.lo[k];
+    return a;
+  }();
+  if (p.axis == q.axis) {
+    if (p.c == q.c) return 0;  // same face
+    const int k1 = (p.axis + 1) % 3, k2 = (p.axis + 2) % 3;
+    return reference::parallel_exchange(p.lo[k1], p.hi[k1], p.lo[k2], p.hi[k2], q.lo[k1], q.hi[k1],
+                                        q.lo[k2], q.hi[k2], std::abs(p.c - q.c)) /
+           area;
+  }
+  const int m = 3 - p.axis - q.axis;  // the common direction
+  // Distances from the planes' common line: p along q's normal axis, q along p's.
+  const auto dist = [](LD lo, LD hi, LD c) {
+    const LD d0 = std::abs(lo - c), d1 = std::abs(hi - c);
+    return std::pair{std::min(d0, d1), std::max(d0, d1)};
+  };
+  const auto [p1, p2] = dist(p.lo[q.axis], p.hi[q.axis], q.c);
+  const auto [q1, q2] = dist(q.lo[p.axis], q.hi[p.axis], p.c);
+  return reference::perpendicular_exchange(p1, p2, p.lo[m], p.hi[m], q.lo[m], q.hi[m], q1, q2) / area;
+}
+
+// The closed unit cube, n × n patches per face (inward): every raw row sums
+// to 1 within n² tol before any enforcement, and every entry is the
+// rectangle closed form.
+void expect_cube(int n, double tol) {
+  struct Face { const char* name; int axis; int c; int u_axis, v_axis; const char* yaml; };
+  const Face faces[6] = {
+      {"floor", 2, 0, 0, 1, "origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]"},
+      {"ceiling", 2, 1, 1, 0, "origin: [0, 0, 1], u: [0, 1, 0], v: [1, 0, 0]"},
+      {"west", 0, 0, 1, 2, "origin: [0, 0, 0], u: [0, 1, 0], v: [0, 0, 1]"},
+      {"east", 0, 1, 2, 1, "origin: [1, 0, 0], u: [0, 0, 1], v: [0, 1, 0]"},
+      {"south", 1, 0, 2, 0, "origin: [0, 0, 0], u: [0, 0, 1], v: [1, 0, 0]"},
+      {"north", 1, 1, 0, 2, "origin: [0, 1, 0], u: [1, 0, 0], v: [0, 0, 1]"}};
+  std::string yaml = "surfaces:\n";
+  std::vector<CubePatch> patches;
+  for (const Face& f : faces) {
+    yaml += std::string("  - {name: ") + f.name + ", type: rectangle, " + f.yaml + ", patches: [" +
+            std::to_string(n) + ", " + std::to_string(n) + "]}\n";
+    for (int iv = 0; iv < n; ++iv)  // u fastest
+      for (int iu = 0; iu < n; ++iu) {
+        CubePatch p{f.axis, LD(f.c), {0, 0, 0}, {0, 0, 0}};
+        p.lo[f.axis] = p.hi[f.axis] = f.c;
+        p.lo[f.u_axis] = LD(iu) / n, p.hi[f.u_axis] = LD(iu + 1) / n;
+        p.lo[f.v_axis] = LD(iv) / n, p.hi[f.v_axis] = LD(iv + 1) / n;
+        patches.push_back(p);
+      }
+  }
+  const ViewFactorResult r = solve(yaml, tol);
+  expect_sane(r);
+  const int64_t N = int64_t(patches.size());
+  ASSERT_EQ(r.view_factors.rows(), N);
+  for (int64_t i = 0; i < N; ++i) {
+    double row = 0;
+    for (int64_t j = 0; j < N; ++j) {
+      row += r.view_factors(i, j);
+      expect_entry(r, i, j, cube_patch_factor(patches[i], patches[j]), tol);
+    }
+    EXPECT_NEAR(row, 1.0, n * n * tol) << "raw row " << i;
+  }
+}
+TEST_P(HardPairs, Cube3x3PerFace) { expect_cube(3, GetParam()); }
+TEST_P(HardPairs, Cube5x5PerFace) { expect_cube(5, GetParam()); }
+
+// Two rectangles sharing an edge (length 1; widths 1 and 0.5) at dihedral
+// angle phi: F against the 1-D reduction, one patch each and with grids
+// whose patches meet the shared edge and each other.
+void expect_shared_edge(double phi_deg, const std::string& grid1, const std::string& grid2,
+                        double tol) {
+  const LD phi = phi_deg * kPi / 180, c = std::cos(phi), s = std::sin(phi);
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: one, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], patches: )" + grid1 +
+                                       R"(}
+  - {name: two, type: rectangle, origin: [0, 0, 0], u: [0, )" + num(0.5L * c) + ", " + num(0.5L * s) +
+                                       R"(], v: [1, 0, 0], patches: )" + grid2 + R"(}
+)",
+                                   tol);
+  expect_sane(r);
+  // The scene's edge vectors are rounded to double: the reference takes the
+  // angle the solver actually sees (atan2 of the rounded components).
+  const LD seen = std::atan2(LD(std::stod(num(0.5L * s))), LD(std::stod(num(0.5L * c))));
+  const LD f12 = reference::shared_edge_plates(1, 1, 0.5L, seen);
+  expect_surface(r, 0, 1, f12, tol);
+  expect_surface(r, 1, 0, 2 * f12, tol);  // A1/A2 = 2
+}
+TEST_P(HardPairs, SharedEdgeAt30Degrees) { expect_shared_edge(30, "[1, 1]", "[1, 1]", GetParam()); }
+TEST_P(HardPairs, SharedEdgeAt120Degrees) { expect_shared_edge(120, "[1, 1]", "[1, 1]", GetParam()); }
+TEST_P(HardPairs, SharedEdgeAt170Degrees) { expect_shared_edge(170, "[1, 1]", "[1, 1]", GetParam()); }
+TEST_P(HardPairs, SharedEdgeAt30DegreesWithPatchGrids) {
+  expect_shared_edge(30, "[3, 2]", "[2, 3]", GetParam());
+}
+TEST_P(HardPairs, SharedEdgeAt120DegreesWithPatchGrids) {
+  expect_shared_edge(120, "[3, 2]", "[2, 3]", GetParam());
+}
+TEST_P(HardPairs, SharedEdgeAt170DegreesWithPatchGrids) {
+  expect_shared_edge(170, "[3, 2]", "[2, 3]", GetParam());
+}
+
+// Area ratio 1e4: a 0.01 square off-centre over a unit square, a disk of
+// radius 0.01 over a unit disk; both directions (the large side's factor
+// is 1e-4 of the small one's).
+TEST_P(HardPairs, VeryUnequalSquares) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: big, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], patches: [2, 2]}
+  - {name: small, type: rectangle, origin: [0.3, 0.6, 0.5], u: [0, 0.01, 0], v: [0.01, 0, 0]}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD f = reference::parallel_exchange(0.3L, 0.31L, 0.6L, 0.61L, 0, 1, 0, 1, 0.5L) / 1e-4L;
+  expect_surface(r, 1, 0, f, tol);
+  expect_surface(r, 0, 1, f * 1e-4L, tol);
+}
+TEST_P(HardPairs, VeryUnequalDisks) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: big, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [2, 3]}
+  - {name: small, type: disk, center: [0, 0, 0.5], normal: [0, 0, -1], radius: 0.01}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD f = reference::coaxial_disks(0.01L, 1, 0.5L);
+  expect_surface(r, 1, 0, f, tol);
+  expect_surface(r, 0, 1, f * 1e-4L, tol);
+}
+
+// Gap/size 1e3: unit squares (aligned, and shifted sideways by 300), unit
+// disks, a sphere over a disk.
+TEST_P(HardPairs, DistantSquares) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: lower, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}
+  - {name: upper, type: rectangle, origin: [0, 0, 1000], u: [0, 1, 0], v: [1, 0, 0]}
+)",
+                                   tol);
+  expect_sane(r);
+  expect_surface(r, 0, 1, reference::parallel_exchange(0, 1, 0, 1, 0, 1, 0, 1, 1000), tol);
+  const ViewFactorResult s = solve(R"(
+surfaces:
+  - {name: lower, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}
+  - {name: shifted, type: rectangle, origin: [300, 0, 1000], u: [0, 1, 0], v: [1, 0, 0]}
+)",
+                                   tol);
+  expect_sane(s);
+  expect_surface(s, 0, 1, reference::parallel_exchange(0, 1, 0, 1, 300, 301, 0, 1, 1000), tol);
+}
+TEST_P(HardPairs, DistantDisksAndSphere) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: disk1, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1}
+  - {name: disk2, type: disk, center: [0, 0, 1000], normal: [0, 0, -1], radius: 1}
+)",
+                                   tol);
+  expect_sane(r);
+  expect_surface(r, 0, 1, reference::coaxial_disks(1, 1, 1000), tol);
+  const ViewFactorResult s = solve(R"(
+surfaces:
+  - {name: ball, type: sphere, center: [0, 0, 1000], radius: 1, patches: [2, 2]}
+  - {name: floor, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1}
+)",
+                                   tol);
+  expect_sane(s);
+  expect_surface(s, 0, 1, reference::sphere_to_disk(1, 1000), tol);
+}
+
+// Degenerate but valid: a 1 × 1e-6 sliver over a unit square, a 1e-3°
+// sector of a disk facing a coaxial disk (it sees what the whole disk
+// sees), an annulus of width 1e-6. (The inside of a nearly flat cone with
+// its base, and a refined sphere resting on a refined disk, are not
+// certified yet: docs/accuracy.md.)
+TEST_P(HardPairs, SliverOverASquare) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: square, type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}
+  - {name: sliver, type: rectangle, origin: [0, 0.5, 1], u: [0, 1.0e-6, 0], v: [1, 0, 0]}
+)",
+                                   tol);
+  expect_sane(r);
+  expect_surface(r, 1, 0, reference::parallel_exchange(0, 1, 0.5L, 0.500001L, 0, 1, 0, 1, 1) / 1e-6L, tol);
+}
+TEST_P(HardPairs, ThinSectorAndThinAnnulus) {
+  const double tol = GetParam();
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: sector, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, angles: [0, 0.001]}
+  - {name: target, type: disk, center: [0, 0, 1], normal: [0, 0, -1], radius: 1}
+)",
+                                   tol);
+  expect_sane(r);
+  expect_surface(r, 0, 1, reference::coaxial_disks(1, 1, 1), tol);
+  const ViewFactorResult s = solve(R"(
+surfaces:
+  - {name: ring, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, inner_radius: 0.999999}
+  - {name: facing, type: disk, center: [0, 0, 1], normal: [0, 0, -1], radius: 1}
+)",
+                                   tol);
+  expect_sane(s);
+  // facing → ring = F(facing → disk of 1) − F(facing → disk of 0.999999).
+  expect_surface(s, 1, 0, reference::coaxial_disks(1, 1, 1) - reference::coaxial_disks(1, 0.999999L, 1), tol);
+}
+INSTANTIATE_TEST_SUITE_P(Tolerances, HardPairs, ::testing::Values(1e-6, 1e-8),
+                         [](const auto& info) { return info.param == 1e-6 ? "tol1e6" : "tol1e8"; });
+
+}  // namespace
+}  // namespace vfs
