@@ -390,6 +390,15 @@ struct Recursion {
     }
     Unresolved parts;
     bool have_parts = false;
+    // A touching cell long along the contact (the strip that grading across
+    // a shared edge leaves) holds the contact's end points too, where the
+    // integrand varies on the strip's width: Gauss along its length misses
+    // them and two orders agree falsely (30° shared edge, 1 × 0.5 plates: a
+    // 1.5e-5-wide strip off by 7e-12 with orders 8 and 10 9.8e-13 apart).
+    // Keep touching cells within 4 : 1, so the ends are graded in both
+    // directions.
+    const bool sliver_at_contact =
+        gap <= 0 && std::max(outer.len_u, outer.len_v) > 4 * std::min(outer.len_u, outer.len_v);
     if (n <= kMaxExactOrder) {
       PairEstimate e;
       const double lo = exact_inner_pair(outer, poly, n, e.evaluations);
@@ -398,7 +407,7 @@ struct Recursion {
       work += kExactCost * e.evaluations;
       e.value = hi;
       e.error = std::abs(hi - lo);
-      if (e.error <= budget || !may_split) {
+      if ((e.error <= budget && !sliver_at_contact) || !may_split) {
         e.hard = e.error > budget;
         total.add(e);
         return;
@@ -433,6 +442,12 @@ struct Recursion {
         c1 = make_region(*outer.shape, outer.sign, x);
         c2 = make_region(*outer.shape, outer.sign, y);
       }
+    } else if (sliver_at_contact) {
+      ParamBox x = outer.box, y = outer.box;
+      if (outer.len_u >= outer.len_v) x.u1 = y.u0 = 0.5 * (x.u0 + x.u1);
+      else x.v1 = y.v0 = 0.5 * (x.v0 + x.v1);
+      c1 = make_region(*outer.shape, outer.sign, x);
+      c2 = make_region(*outer.shape, outer.sign, y);
     } else {
       split_away_from(outer, inner, c1, c2);
     }
@@ -498,6 +513,28 @@ struct Recursion {
     return spent + run_contour(c2, inner, kind, std::max(budget - spent, 0.5 * budget), depth + 1);
   }
 
+  // Touching pairs seen whole: which side is the inner one. The outer
+  // integrand is singular along the contact; where the contact is a whole
+  // edge of the outer box (a wall quarter's rim on the lid it stands on)
+  // cells graded towards that edge resolve it, where it ends inside an edge
+  // (the whole lid, touched by a quarter of its rim) the ends need grading
+  // in both directions too (a frustum's top lid with a quarter of the wall:
+  // 1.9 s at 1e-8, 0.03 s the other way round). So take the orientation
+  // whose first nested pair (n, n + 2) is the better resolved; the larger
+  // side inner where they tie.
+  bool touching_inner_is_b(const Region& a, const Region& b, double budget) {
+    PairEstimate e;
+    const int n = kStartContourOrder;
+    const double ab = std::abs(contour_pair(a, b, Inner::whole, n, budget, e.evaluations) -
+                               contour_pair(a, b, Inner::whole, n + 2, budget, e.evaluations));
+    const double ba = std::abs(contour_pair(b, a, Inner::whole, n, budget, e.evaluations) -
+                               contour_pair(b, a, Inner::whole, n + 2, budget, e.evaluations));
+    work += kContourCost * e.evaluations;
+    total.evaluations += e.evaluations;
+    if (ab == ba) return b.area >= a.area;
+    return ab < ba;
+  }
+
   void run(const Region& a, const Region& b, double budget, int depth, int touching_depth) {
     Facing facing;
     Sight sight(a, b);
@@ -513,7 +550,7 @@ struct Recursion {
       if (ab && ba) {
         plan.smooth = true;
         if (bound <= 0 || rule_order(a, b, bound, budget) > kMaxSmoothOrder) {
-          const bool inner_is_b = b.area >= a.area;
+          const bool inner_is_b = bound <= 0 ? touching_inner_is_b(a, b, budget) : b.area >= a.area;
           return void(run_contour(inner_is_b ? a : b, inner_is_b ? b : a, Inner::whole, budget, 0));
         }
       } else if (!plan.smooth || bound <= 0) {
@@ -593,6 +630,19 @@ struct Recursion {
     double lo = pair_at_order(a, b, plan, order, e.evaluations);
     double hi = pair_at_order(a, b, plan, order + step, e.evaluations);
     while (!plan.smooth && 16.0 * std::abs(hi - lo) > budget && order + 2 * step <= kMaxPartialOrder) {
+      order += step;
+      lo = hi;
+      hi = pair_at_order(a, b, plan, order + step, e.evaluations);
+    }
+    // Smooth pairs of curved patches: the rule takes physical lengths, but
+    // along an arc the map itself limits the integrand's analyticity in the
+    // parameter (a wedge of a quarter turn near a disk's centre, 1.1 from
+    // its partner: order 3 off by 1.3e-6 relative where the rule promised
+    // 1e-7). Raise the order up to the cap before splitting, which only
+    // halves the arc while the budget halves too (120° and 180° sectors of
+    // coaxial disks at h = 1: the work cap on 4 pairs, 57 s, uncertified).
+    while (plan.smooth && std::abs(hi - lo) > budget && order + 2 * step <= kMaxSmoothOrder &&
+           !(a.planar && b.planar && is_polygon(a) && is_polygon(b))) {
       order += step;
       lo = hi;
       hi = pair_at_order(a, b, plan, order + step, e.evaluations);
