@@ -6,22 +6,12 @@
 #include <utility>
 
 #include "solver/contour_view.h"
+#include "solver/min_sinusoid.h"
 
 namespace vfs {
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
-
-// Minimum of A cos φ + B sin φ over [lo, hi].
-double min_sinusoid(double A, double B, double lo, double hi) {
-  double v = std::min(A * std::cos(lo) + B * std::sin(lo), A * std::cos(hi) + B * std::sin(hi));
-  const double rho = std::hypot(A, B);
-  if (rho == 0) return v;
-  const double at = std::atan2(B, A) + std::numbers::pi;  // where it is −ρ
-  const double k = std::ceil((lo - at) / kTwoPi);
-  if (at + k * kTwoPi <= hi) v = -rho;
-  return v;
-}
 
 }  // namespace
 
