@@ -6,10 +6,12 @@
 #include <tuple>
 #include <vector>
 
+#include "solver/blocked_annulus_view.h"
 #include "solver/blocked_cylinder_view.h"
 #include "solver/blocked_polygon_view.h"
 #include "solver/gauss_legendre.h"
 #include "solver/point_set.h"
+#include "solver/unresolved_parts.h"
 
 namespace vfs {
 namespace {
@@ -19,6 +21,7 @@ namespace {
 // integrand may have kinks inside).
 template <class Cell>
 constexpr int kStartOrder = 4;
+constexpr int kGradedOrder = 8;       // (8, 10) on graded boxes (outer_sum)
 constexpr int kMaxDepth = 24;         // outer halvings
 // Work cap per pair (inner evaluations and shadow rays): beyond it leaves
 // are accepted as they are and flagged hard, never silently.
@@ -42,10 +45,19 @@ struct Inner {
   const Occluder* cyl = nullptr;
   CoaxialTarget coax;
   double cyl_tol = 0;
+  // Or a disk/annulus target across its axis (blocked_annulus_view.h).
+  bool annulus = false;
+  AnnulusTarget ring;
+  bool graded = false;  // outer Gauss graded towards the cell edges (outer_sum)
 
   double at(const Vec3& p, const Vec3& m) const {
     double v;
-    if (cyl && cylinder_hidden_view_of_coaxial(p, m, target, coax, cyl->cyl, cyl_tol * m.norm(),
+    if (cyl && annulus &&
+        cylinder_hidden_view_of_annulus(p, m, target, ring, cyl->cyl, cyl_tol * m.norm(), count.evaluations, v)) {
+      ++count.evaluations;
+      return v;
+    }
+    if (cyl && !annulus && cylinder_hidden_view_of_coaxial(p, m, target, coax, cyl->cyl, cyl_tol * m.norm(),
                                                count.evaluations, v)) {
       ++count.evaluations;
       return v;
@@ -116,12 +128,32 @@ double outer_sum(const Quad& q, const Inner& in, int order) {
   return sum;
 }
 
-double outer_sum(const Region& o, const Inner& in, int order) {
+double outer_sum(const Region& o, const Inner& in, int order, Unresolved* parts = nullptr) {
   PointSet pts;
-  sample_box(*o.shape, o.sign, o.box, order, order, pts);
-  double sum = 0.0;
+  if (in.graded) {
+    // Gauss through s(t) = 3t² − 2t³ in both directions: an outer side that
+    // touches the blocker (an end annulus at the inner cylinder's rim) sees
+    // its hidden part change like √(d − r) there, which the map makes smooth.
+    const GaussRule& g = gauss_legendre(order);
+    const ParamBox& b = o.box;
+    const double scale = o.sign * b.du() * b.dv();
+    for (int j = 0; j < order; ++j) {
+      const double tv = g.x[j], v = b.v0 + tv * tv * (3 - 2 * tv) * b.dv(), wv = g.w[j] * 6 * tv * (1 - tv);
+      for (int i = 0; i < order; ++i) {
+        const double tu = g.x[i], u = b.u0 + tu * tu * (3 - 2 * tu) * b.du(), wu = g.w[i] * 6 * tu * (1 - tu);
+        const SurfacePoint sp = o.shape->eval(u, v);
+        pts.push(sp.x, (scale * wu * wv) * sp.xu.cross(sp.xv));
+      }
+    }
+  } else {
+    sample_box(*o.shape, o.sign, o.box, order, order, pts);
+  }
+  std::vector<double> terms(pts.size());
   for (int k = 0; k < pts.size(); ++k)
-    sum += in.at(Vec3(pts.x[k], pts.y[k], pts.z[k]), Vec3(pts.nx[k], pts.ny[k], pts.nz[k]));
+    terms[k] = in.at(Vec3(pts.x[k], pts.y[k], pts.z[k]), Vec3(pts.nx[k], pts.ny[k], pts.nz[k]));
+  if (parts) *parts = unresolved_parts(terms, order);
+  double sum = 0.0;
+  for (double t : terms) sum += t;
   return sum;
 }
 
@@ -135,6 +167,7 @@ struct Leaf {
   Cell cell;
   double value, error;
   int depth;
+  int across = -1;  // halve across u (0) or v (1); −1: the cell's own rule
 };
 
 template <class Cell>
@@ -142,6 +175,30 @@ Leaf<Cell> evaluate(const Cell& o, const Inner& in, int depth) {
   const double lo = outer_sum(o, in, kStartOrder<Cell>);
   const double hi = outer_sum(o, in, kStartOrder<Cell> + 2);
   return {o, hi, kSafety * std::abs(hi - lo), depth};
+}
+
+// On graded parameter boxes the cell is halved across the direction whose
+// last Legendre coefficients are larger (no extra evaluation): the longer
+// side is the wrong one when the integrand varies only across a short one
+// (an annulus ring, uniform around it, singular at its rim).
+template <>
+Leaf<Region> evaluate(const Region& o, const Inner& in, int depth) {
+  Unresolved parts;
+  // Graded cells are smooth up to their edges: higher orders pay there.
+  const int n = in.graded ? kGradedOrder : kStartOrder<Region>;
+  const double lo = outer_sum(o, in, n);
+  const double hi = outer_sum(o, in, n + 2, in.graded ? &parts : nullptr);
+  return {o, hi, kSafety * std::abs(hi - lo), depth, in.graded ? (parts.u >= parts.v ? 0 : 1) : -1};
+}
+
+void split_leaf(const Leaf<Quad>& l, Quad& first, Quad& second) { split_cell(l.cell, first, second); }
+void split_leaf(const Leaf<Region>& l, Region& first, Region& second) {
+  if (l.across < 0) return split_cell(l.cell, first, second);
+  ParamBox b1 = l.cell.box, b2 = l.cell.box;
+  if (l.across == 0) b1.u1 = b2.u0 = 0.5 * (l.cell.box.u0 + l.cell.box.u1);
+  else b1.v1 = b2.v0 = 0.5 * (l.cell.box.v0 + l.cell.box.v1);
+  first = make_region(*l.cell.shape, l.cell.sign, b1);
+  second = make_region(*l.cell.shape, l.cell.sign, b2);
 }
 
 template <class Cell>
@@ -165,7 +222,7 @@ void adapt(const std::vector<Cell>& start, const Inner& in, double budget, PairE
     }
     heap.pop_back();
     Cell c1, c2;
-    split_cell(worst.cell, c1, c2);
+    split_leaf(worst, c1, c2);
     error -= worst.error;
     for (const Cell* c : {&c1, &c2}) {
       heap.push_back(evaluate(*c, in, worst.depth + 1));
@@ -295,11 +352,17 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   if (candidates.size() == 1 && occ.items()[candidates[0]].cylinder) {
     const Occluder& c = occ.items()[candidates[0]];
     CoaxialTarget t;
+    AnnulusTarget ring;
     const Region* inner = coaxial_cylinder_target(b, c.cyl, t) ? &b : coaxial_cylinder_target(a, c.cyl, t) ? &a : nullptr;
+    const Region* ring_side = inner                                    ? nullptr
+                              : coaxial_annulus_target(b, c.cyl, ring) ? &b
+                              : coaxial_annulus_target(a, c.cyl, ring) ? &a
+                                                                       : nullptr;
+    if (!inner) inner = ring_side;
     if (inner) {
       const Region& outer = inner == &b ? a : b;
-      Inner in{*inner, occ, candidates, false, {}, {}, count, nullptr, nullptr, {}};
-      in.cyl = &c, in.coax = t;
+      Inner in{*inner, occ, candidates, false, {}, {}, count, nullptr, nullptr, {}, 0, false, {}, false};
+      in.cyl = &c, in.coax = t, in.annulus = ring_side != nullptr, in.ring = ring, in.graded = true;
       // A tenth of the budget, spread over the outer side by |m|.
       in.cyl_tol = 0.1 * budget / std::max(outer.area, 1e-300);
       PairEstimate total;
@@ -321,7 +384,7 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   const Region& inner = inner_is_b ? b : a;
   const Region& outer = inner_is_b ? a : b;
   const bool exact = blockers_polygons && (b_poly || a_poly);
-  Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball, nullptr, {}};
+  Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball, nullptr, {}, 0, false, {}, false};
   if (!(b_poly || a_poly)) in.ball = nullptr;
   for (int k : candidates) in.blockers.push_back(&occ.items()[k].outline);
   PairEstimate total;

@@ -9,7 +9,9 @@
 // Outer Gauss over one side with nested orders (n, n + 2) and adaptive
 // halving, exact or transition-resolved inner integrals over the other:
 // blocked_polygon_view.h when the inner side and every candidate blocker are
-// convex planar polygons, blocked_region_view.h otherwise.
+// convex planar polygons (or the blocker a whole ball), blocked_cylinder_view.h
+// and blocked_annulus_view.h behind one whole cylinder, blocked_region_view.h
+// otherwise.
 #include "solver/blocked_region_view.h"
 #include "solver/occluders.h"
 #include "solver/pair_integrator.h"

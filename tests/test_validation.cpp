@@ -25,11 +25,11 @@ std::vector<std::string> scenes(const std::set<std::string>& leave_out = {}) {
   return out;
 }
 
-// Cases that take tens of seconds (curved blockers: a sphere or an inner
-// cylinder shadowing plane pairs) run at 1e-4 and 1e-6 only; 1e-8 and 1e-10
-// are in `vfsolve validate` (docs/accuracy.md).
-const std::set<std::string> kSlow = {"cases/sphere_to_cube_face.yaml", "cases/conc_cyl_inner_to_outer.yaml",
-                                     "cases/conc_cyl_outer_to_outer.yaml"};
+// Cases that take tens of seconds (a sphere shadowing the face pairs of the
+// cube around it) run at 1e-4 and 1e-6 only; 1e-8 and 1e-10 are in
+// `vfsolve validate` (docs/accuracy.md). The coaxial cylinders left this
+// list with the exact hidden view of their end annuli (under a second at 1e-8).
+const std::set<std::string> kSlow = {"cases/sphere_to_cube_face.yaml"};
 // Cases certified to about 1e-6 only (none now: two whole spheres partly
 // behind each other's tangent planes have their exact clipped view).
 const std::set<std::string> kTo1e6Only = {};
