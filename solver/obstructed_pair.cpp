@@ -9,6 +9,7 @@
 #include "solver/blocked_annulus_view.h"
 #include "solver/blocked_cylinder_view.h"
 #include "solver/blocked_polygon_view.h"
+#include "solver/blocked_sphere_cap_view.h"
 #include "solver/gauss_legendre.h"
 #include "solver/point_set.h"
 #include "solver/unresolved_parts.h"
@@ -49,9 +50,18 @@ struct Inner {
   bool annulus = false;
   AnnulusTarget ring;
   bool graded = false;  // outer Gauss graded towards the cell edges (outer_sum)
+  // The one candidate, a whole ball, concentric with a target on the inside
+  // of a sphere (blocked_sphere_cap_view.h); cyl_tol as above.
+  const Occluder* cap_ball = nullptr;
+  SphereTarget sphere;
 
   double at(const Vec3& p, const Vec3& m) const {
     double v;
+    if (cap_ball && ball_hidden_view_on_sphere(p, m, target, sphere, cap_ball->ball_radius, cyl_tol * m.norm(),
+                                               count.evaluations, v)) {
+      ++count.evaluations;
+      return v;
+    }
     if (cyl && annulus &&
         cylinder_hidden_view_of_annulus(p, m, target, ring, cyl->cyl, cyl_tol * m.norm(), count.evaluations, v)) {
       ++count.evaluations;
@@ -361,9 +371,27 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
     if (!inner) inner = ring_side;
     if (inner) {
       const Region& outer = inner == &b ? a : b;
-      Inner in{*inner, occ, candidates, false, {}, {}, count, nullptr, nullptr, {}, 0, false, {}, false};
+      Inner in{*inner, occ, candidates, false, {}, {}, count, nullptr, nullptr, {}, 0, false, {}, false, nullptr, {}};
       in.cyl = &c, in.coax = t, in.annulus = ring_side != nullptr, in.ring = ring, in.graded = true;
       // A tenth of the budget, spread over the outer side by |m|.
+      in.cyl_tol = 0.1 * budget / std::max(outer.area, 1e-300);
+      PairEstimate total;
+      adapt(std::vector<Region>{outer}, in, budget, total);
+      return total;
+    }
+  }
+  // A whole ball alone, concentric with a target on the inside of a larger
+  // sphere: exact over the hidden cap for outer points on that sphere.
+  if (candidates.size() == 1 && occ.items()[candidates[0]].ball) {
+    const Occluder& o = occ.items()[candidates[0]];
+    SphereTarget st;
+    const Region* inner = concentric_sphere_target(b, o.ball_center, o.ball_radius, st)   ? &b
+                          : concentric_sphere_target(a, o.ball_center, o.ball_radius, st) ? &a
+                                                                                          : nullptr;
+    if (inner) {
+      const Region& outer = inner == &b ? a : b;
+      Inner in{*inner, occ, candidates, false, {}, {}, count, nullptr, nullptr, {}, 0, false, {}, false, nullptr, {}};
+      in.cap_ball = &o, in.sphere = st;
       in.cyl_tol = 0.1 * budget / std::max(outer.area, 1e-300);
       PairEstimate total;
       adapt(std::vector<Region>{outer}, in, budget, total);
@@ -384,7 +412,7 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   const Region& inner = inner_is_b ? b : a;
   const Region& outer = inner_is_b ? a : b;
   const bool exact = blockers_polygons && (b_poly || a_poly);
-  Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball, nullptr, {}, 0, false, {}, false};
+  Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball, nullptr, {}, 0, false, {}, false, nullptr, {}};
   if (!(b_poly || a_poly)) in.ball = nullptr;
   for (int k : candidates) in.blockers.push_back(&occ.items()[k].outline);
   PairEstimate total;
