@@ -250,29 +250,39 @@ bool ball_hidden_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutli
   // wholly inside every wall (the whole ball hides: its closed form, and
   // the tangent plane cuts nothing of the cone since m·a ≥ sin α then
   // follows from the walls containing the cone and T lying in front of p).
-  bool inside = true;
+  // Only the walls that cut the cone bound the radial arcs: one whose plane
+  // the axis clears by more than α (w·a ≥ sin α) holds the whole cone, so it
+  // is left out of the φ integral below (typically 1–2 of 4 remain).
+  struct Wall {
+    double A, B1, B2;  // w·d(β, φ) = A cos β + (B1 cos φ + B2 sin φ) sin β
+  };
+  std::array<Wall, Poly3::kCap> cut;  // one per wall at most
+  int nc = 0;
   for (const Vec3& w : walls) {
     const double s = w.dot(a);  // sine of the axis' elevation over the wall
     if (s <= -sa) return true;  // out = 0
-    inside = inside && s >= sa;
+    if (s < sa) cut[nc++] = {s, w.dot(f1), w.dot(f2)};
   }
-  if (inside) {
+  if (nc == 0) {
     out = R * R * m.dot(cp) / (d * d * d);
     return true;
   }
-  // Breakpoints in φ: where a wall crosses the rim (β = α), and the corners
-  // of P (both orientations of each corner ray).
-  std::array<double, 64> br;
+  // Breakpoints in φ: where a cutting wall crosses the rim (β = α), and the
+  // corners of P inside the cone (both walls of a corner outside it meet
+  // there beyond the rim, where the bound is α: no kink). Two per wall, one
+  // per corner, and the closing one.
+  std::array<double, 3 * Poly3::kCap + 1> br;
   int nb = 0;
-  auto phi_of = [&](const Vec3& x) { return std::atan2(f2.dot(x), f1.dot(x)); };
-  for (const Vec3& w : walls) {
-    // w·d(α, φ) = ca (w·a) + sa (w·f1 cos φ + w·f2 sin φ) = 0.
-    const double A = w.dot(a), B1 = w.dot(f1), B2 = w.dot(f2), rho = std::hypot(B1, B2);
+  for (int k = 0; k < nc; ++k) {
+    // w·d(α, φ) = ca A + sa (B1 cos φ + B2 sin φ) = 0.
+    const double A = cut[k].A, rho = std::hypot(cut[k].B1, cut[k].B2);
     if (rho * sa <= std::abs(A) * ca) continue;
-    const double psi = std::atan2(B2, B1), delta = std::acos(std::clamp(-A * ca / (rho * sa), -1.0, 1.0));
+    const double psi = std::atan2(cut[k].B2, cut[k].B1), delta = std::acos(std::clamp(-A * ca / (rho * sa), -1.0, 1.0));
     br[nb++] = psi + delta, br[nb++] = psi - delta;
   }
-  for (const Vec3& x : Tv) br[nb++] = phi_of(x);
+  for (const Vec3& x : Tv)
+    if (x.dot(a) >= x.norm() * (ca - 1e-9)) br[nb++] = std::atan2(f2.dot(x), f1.dot(x));
+  if (nb == 0) br[nb++] = 0;
   for (int k = 0; k < nb; ++k) {  // into [0, 2π)
     br[k] = std::fmod(br[k], 2 * std::numbers::pi);
     if (br[k] < 0) br[k] += 2 * std::numbers::pi;
@@ -280,25 +290,35 @@ bool ball_hidden_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutli
   std::sort(br.begin(), br.begin() + nb);
   br[nb++] = br[0] + 2 * std::numbers::pi;
   const double ma = m.dot(a), m1 = m.dot(f1), m2 = m.dot(f2);
-  // ∫ (m·d) sin β dβ over the allowed β of the radial arc at φ.
+  // ∫ (m·d) sin β dβ over the allowed β of the radial arc at φ. Each bound
+  // is kept as its (sin, cos), compared by cross products, and turned into
+  // an angle once, at the end: one atan2 per active bound, not per wall.
   auto radial = [&](double phi) {
     const double cf = std::cos(phi), sf = std::sin(phi);
-    const Vec3 e = cf * f1 + sf * f2;
-    double lo = 0.0, hi = alpha;
-    for (const Vec3& w : walls) {
+    double slo = 0.0, clo = 1.0, shi = sa, chi = ca;
+    bool lo_set = false, hi_set = false;
+    for (int k = 0; k < nc; ++k) {
       // w·d(β) = A cos β + B sin β ≥ 0 on β ∈ [0, π/2).
-      const double A = w.dot(a), B = w.dot(e);
+      const double A = cut[k].A, B = cut[k].B1 * cf + cut[k].B2 * sf;
       if (A >= 0) {
-        if (B < 0) hi = std::min(hi, std::atan2(A, -B));
+        // β ≤ atan2(A, −B) when B < 0; tighter than hi iff A cos hi < −B sin hi.
+        if (B < 0 && A * chi < -B * shi) {
+          const double n = std::sqrt(A * A + B * B);
+          shi = A / n, chi = -B / n, hi_set = true;
+        }
       } else {
         if (B <= 0) return 0.0;
-        lo = std::max(lo, std::atan2(-A, B));
+        // β ≥ atan2(−A, B); tighter than lo iff −A cos lo > B sin lo.
+        if (-A * clo > B * slo) {
+          const double n = std::sqrt(A * A + B * B);
+          slo = -A / n, clo = B / n, lo_set = true;
+        }
       }
-      if (hi <= lo) return 0.0;
     }
+    if (shi * clo - chi * slo <= 0) return 0.0;  // sin(hi − lo) ≤ 0: empty
+    const double hi = hi_set ? std::atan2(shi, chi) : alpha, lo = lo_set ? std::atan2(slo, clo) : 0.0;
     const double me = m1 * cf + m2 * sf;
-    const double sl = std::sin(lo), sh = std::sin(hi);
-    return ma * 0.5 * (sh * sh - sl * sl) + me * (0.5 * (hi - lo) - 0.25 * (std::sin(2 * hi) - std::sin(2 * lo)));
+    return ma * 0.5 * (shi * shi - slo * slo) + me * (0.5 * (hi - lo) - 0.5 * (shi * chi - slo * clo));
   };
   // Each piece by Gauss at two orders, halved where they differ: near
   // grazing views (p close to the target's plane) a piece can hold a
