@@ -1,9 +1,8 @@
 // The analytic validation cases (validation/, copied from ../shared/validation):
 // every check — hard and obstructed ones included — within the tolerance, and
 // the solver's own estimate never below the actual error. At 1e-6 for every
-// case (what `vfsolve validate --quick` runs) and at 1e-4; at 1e-8 for the
-// cases that take well under a second (refined patch grids, 1e-10 and the
-// slow cases at 1e-8: `vfsolve validate`, docs/accuracy.md).
+// case (what `vfsolve validate --quick` runs), at 1e-4 and at 1e-8; refined
+// grids as listed below (1e-10: `vfsolve validate`, docs/accuracy.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,14 +24,6 @@ std::vector<std::string> scenes(const std::set<std::string>& leave_out = {}) {
   return out;
 }
 
-// Cases that take tens of seconds (a sphere shadowing the face pairs of the
-// cube around it) run at 1e-4 and 1e-6 only; 1e-8 and 1e-10 are in
-// `vfsolve validate` (docs/accuracy.md). The coaxial cylinders left this
-// list with the exact hidden view of their end annuli (under a second at 1e-8).
-const std::set<std::string> kSlow = {"cases/sphere_to_cube_face.yaml"};
-// Cases certified to about 1e-6 only (none now: two whole spheres partly
-// behind each other's tangent planes have their exact clipped view).
-const std::set<std::string> kTo1e6Only = {};
 
 void expect_within(const std::string& scene, double tol, int refine = 1) {
   const auto checks = load_checks(default_validation_dir());
@@ -71,13 +62,9 @@ INSTANTIATE_TEST_SUITE_P(Shared, LooseValidationCase, ::testing::ValuesIn(scenes
 
 class TightValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(TightValidationCase, WithinToleranceAt1e8) { expect_within(GetParam(), 1e-8); }
-std::set<std::string> slow_or_loose() {
-  std::set<std::string> s = kSlow;
-  s.insert(kTo1e6Only.begin(), kTo1e6Only.end());
-  return s;
-}
-INSTANTIATE_TEST_SUITE_P(Shared, TightValidationCase, ::testing::ValuesIn(scenes(slow_or_loose())),
-                         case_name);
+// Every case, the obstructed ones included (the slowest, sphere_to_cube_face,
+// about 20 s on one core: a ball shadowing the cube's face pairs).
+INSTANTIATE_TEST_SUITE_P(Shared, TightValidationCase, ::testing::ValuesIn(scenes()), case_name);
 
 // Finer patch grids (every surface's grid × 2): surface-level checks, with
 // every patch pair — rim-sharing wall/disk pairs, neighbouring wall
