@@ -461,6 +461,32 @@ struct Recursion {
   double run_contour(const Region& outer, const Region& inner, Inner kind, double budget, int depth) {
     const bool self = kind == Inner::self;
     const bool may_split = depth < limits.max_exact_depth && !out_of_evaluations();
+    // A piece of a sphere nearly touching a planar outer side (a sphere 1e-3
+    // above a plate): near the foot f (the plane's point nearest the sphere)
+    // the outer integrand changes within a few gaps g of f, where a larger
+    // cell's Gauss nodes never fall, so two orders agree falsely (gap 1e-3,
+    // tol 1e-6: 6.6e-7 off, estimate 1.4e-7). Cells within 4 g of f are
+    // split, nearer half last, until they are 4 g small; beyond a few gaps
+    // the integrand varies on the distance to f, as around a touching
+    // contact, which the nested estimates see.
+    if (kind == Inner::sphere_piece && outer.planar && may_split) {
+      const ConvexBody ball = inner.shape->enclosing_body();
+      const Vec3 nrm = outer.cone.axis.normalized();
+      const double s = nrm.dot(ball.center - outer.anchor);
+      const double g = std::abs(s) - ball.radius;
+      const Vec3 foot = ball.center - s * nrm;
+      const Vec3 off = (outer.aabb.lo - foot).cwiseMax(foot - outer.aabb.hi).cwiseMax(0.0);
+      if (g > 0 && std::max(outer.len_u, outer.len_v) > 4 * g && off.norm() < 4 * g) {
+        Region c1, c2;
+        split_region(outer, c1, c2);
+        const auto to_foot = [&](const Region& c) {
+          return ((c.aabb.lo - foot).cwiseMax(foot - c.aabb.hi).cwiseMax(0.0)).norm();
+        };
+        if (to_foot(c1) < to_foot(c2)) std::swap(c1, c2);
+        const double spent = run_contour(c1, inner, kind, 0.5 * budget, depth + 1);
+        return spent + run_contour(c2, inner, kind, std::max(budget - spent, 0.5 * budget), depth + 1);
+      }
+    }
     int n = kStartContourOrder;
     if (!self) {
       const double gap = distance_lower_bound(outer, inner);

@@ -47,7 +47,14 @@ bool outside_ball(const Region& r, const Region& q) {
   const double R = body.radius * (1 + 1e-12);
   if ((r.center - body.center).norm() - r.radius > R) return true;
   const Vec3 gap = (r.aabb.lo - body.center).cwiseMax(body.center - r.aabb.hi).cwiseMax(0.0);
-  return gap.norm() > R;
+  if (gap.norm() > R) return true;
+  // Touching allowed: a planar region whose plane does not cut the open
+  // ball (a sphere resting on a plate; the one touching point, where the
+  // views return 0, is a set of measure zero). Two touching spheres are not
+  // taken here (not measured).
+  if (!r.planar) return false;
+  const Vec3 n = r.cone.axis.normalized();
+  return std::abs(n.dot(body.center - r.anchor)) >= body.radius * (1 - 1e-12);
 }
 
 }  // namespace vfs

@@ -29,8 +29,9 @@ enum class SphereInView { none, part, whole };
 double point_to_clipped_sphere(const Vec3& p, const Vec3& m, const Region& q,
                                SphereInView* in_view = nullptr);
 
-// Whether every point of `r` lies outside the ball of the whole sphere `q`
-// (certain, by r's bounding box and ball).
+// Whether every point of `r` lies outside the open ball of the sphere `q`
+// (certain: by r's bounding box and ball; touching allowed for a planar r
+// whose plane does not cut the open ball).
 bool outside_ball(const Region& r, const Region& q);
 
 }  // namespace vfs

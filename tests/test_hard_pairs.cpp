@@ -197,8 +197,8 @@ surfaces:
 
 // A sphere resting on a disk (touching at the disk's centre): sphere →
 // coaxial disk in closed form with h = R, the disk's factor by reciprocity.
-// One patch each (the whole sphere's exact view from the disk); with patch
-// grids the touching sphere pieces are not certified yet (docs/accuracy.md).
+// One patch each (the whole sphere's exact view from the disk); patch grids
+// below.
 void expect_tangent_sphere(const std::string& ball_grid, const std::string& disk_grid, double a,
                            double tol) {
   const ViewFactorResult r = solve(R"(
@@ -215,6 +215,57 @@ surfaces:
 }
 TEST_P(HardPairs, SphereTouchingADisk) { expect_tangent_sphere("[1, 1]", "[1, 1]", 3, GetParam()); }
 TEST_P(HardPairs, SphereTouchingALargeDisk) { expect_tangent_sphere("[1, 1]", "[1, 1]", 1e3, GetParam()); }
+
+// A unit sphere with patch grids over a disk of radius 3 at `gap` below it
+// (0: resting on it, touching at the disk's centre). References: sphere →
+// coaxial disk at h = 1 + gap in closed form (both ways by reciprocity);
+// each disk patch (annular sector r0..r1) → the whole sphere, integrating
+// the whole sphere's closed form R² h/(ρ² + h²)^(3/2) over the sector:
+// 2 h (1/√(r0² + h²) − 1/√(r1² + h²)) / (r1² − r0²); and by the scene's
+// symmetry the sphere patches of one θ band (the sphere's axis is the
+// disk's) send the same share to the disk, within the tolerance.
+void expect_sphere_over_disk_grids(int ball_nu, int ball_nv, int disk_nu, int disk_nv, double gap,
+                                   double tol) {
+  const LD a = 3, h = 1 + LD(gap);
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: ball, type: sphere, center: [0, 0, )" + num(h) + R"(], radius: 1, patches: [)" +
+                                       std::to_string(ball_nu) + ", " + std::to_string(ball_nv) + R"(]}
+  - {name: floor, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 3, patches: [)" +
+                                       std::to_string(disk_nu) + ", " + std::to_string(disk_nv) + R"(]}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD f = reference::sphere_to_disk(a, h);
+  expect_surface(r, 0, 1, f, tol);
+  expect_surface(r, 1, 0, 4 * f / (a * a), tol);  // A_ball/A_disk = 4/a²
+  for (int64_t k = 0; k < r.patch_count[1]; ++k) {
+    const LD r0 = a * (k % disk_nu) / disk_nu, r1 = a * (k % disk_nu + 1) / disk_nu;
+    const LD exact = 2 * h * (1 / std::sqrt(r0 * r0 + h * h) - 1 / std::sqrt(r1 * r1 + h * h)) /
+                     ((r1 - r0) * (r1 + r0));
+    expect_patch_to_surface(r, r.first_patch[1] + k, 0, exact, tol);
+  }
+  // Ball patch → floor and its estimate (the entries' estimates summed).
+  const auto share = [&](int64_t i, double& est) {
+    double s = 0;
+    est = 0;
+    for (int64_t j = r.first_patch[1]; j < r.first_patch[1] + r.patch_count[1]; ++j)
+      s += r.view_factors(i, j), est += r.error_estimates(i, j);
+    return s;
+  };
+  for (int64_t k = ball_nu; k < r.patch_count[0]; ++k) {
+    double ek, e0;
+    const double sk = share(k, ek), s0 = share(k % ball_nu, e0);
+    EXPECT_LE(std::abs(sk - s0), ek + e0 + 1e-15) << "ball patch " << k;
+  }
+}
+TEST_P(HardPairs, SphereTouchingADiskWithPatchGrids) { expect_sphere_over_disk_grids(3, 5, 2, 3, 0, GetParam()); }
+// At 1e-6 only: at 1e-8 these take 10 s (gap) and 2 min (finer grids, 11
+// pairs uncertified; docs/accuracy.md).
+TEST(HardPairsAt1e6, SphereTouchingADiskWithFinerGrids) { expect_sphere_over_disk_grids(4, 8, 3, 4, 0, 1e-6); }
+TEST(HardPairsAt1e6, SphereAtGap1e3OverADiskWithPatchGrids) {
+  expect_sphere_over_disk_grids(3, 5, 2, 3, 1e-3, 1e-6);
+}
 
 // Coaxial unit disks at gap 1e-3, one patch each.
 TEST_P(HardPairs, CoaxialDisksAtGap1e3) {
