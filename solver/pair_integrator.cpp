@@ -39,6 +39,8 @@ constexpr int kStartContourOrder = 5;
 constexpr int kMaxContourOrder = 16;
 constexpr double kContourInnerShare = 0.05;
 constexpr int kContourCost = 4;
+// The widening of a nested estimate over a cell with a kink inside.
+constexpr double kKinkSafety = 4.0;
 
 // Gauss order from the distance/size rule: error ≈ C ρ^(−2n) relative to the
 // pair's magnitude, ρ = δ + √(1 + δ²), δ = 2 d / h.
@@ -195,6 +197,36 @@ void split_away_from(const Region& r, const Region& other, Region& c1, Region& c
   split_away(r, other, distance_lower_bound, c1, c2);
 }
 
+// Which of its two silhouette generators a point's facing part of a
+// cylinder or cone patch ends at (the rest end at the box's φ edges), as in
+// point_to_facing_part_contour: g(φ) = A cos φ + B sin φ + C > 0 where the
+// patch faces p. Where a silhouette generator crosses a box edge inside an
+// outer cell, or the patch turns wholly towards or away, the outer integrand
+// has a kink (F ~ x₊² across it: the inner cosine vanishes linearly at the
+// silhouette), and two Gauss orders can agree falsely. (The same interval
+// as contour_view.cpp computes, kept here so that file stays untouched.)
+int facing_part_layout(const Vec3& p, const Region& q) {
+  const ParamBox& b = q.box;
+  const double h = std::abs(q.shape->eval(b.u0, b.v0).xv.norm()) >= std::abs(q.shape->eval(b.u1, b.v0).xv.norm())
+                       ? b.u0 : b.u1;
+  const auto g = [&](double phi) {
+    const SurfacePoint s = q.shape->eval(h, phi);
+    return q.sign * s.xu.cross(s.xv).dot(p - s.x);
+  };
+  const double g0 = g(0), g1 = g(0.5 * std::numbers::pi), g2 = g(std::numbers::pi);
+  const double C = 0.5 * (g0 + g2), A = 0.5 * (g0 - g2), B = g1 - C;
+  const double rho = std::hypot(A, B);
+  if (rho <= 1e-15 * std::abs(C) || C >= rho || -C >= rho) return C > 0 ? 1 : 2;
+  const double psi = std::atan2(B, A), alpha = std::acos(std::clamp(-C / rho, -1.0, 1.0));
+  const double period = 2 * std::numbers::pi;
+  const auto inside = [&](double phi) {
+    const double k = std::floor((phi - b.v0) / period);
+    const double t = phi - k * period;  // in [v0, v0 + 2π)
+    return t < b.v1;
+  };
+  return 4 + (inside(psi - alpha) ? 8 : 0) + (inside(psi + alpha) ? 16 : 0);
+}
+
 // What the contour inner integral covers: all of the inner region, all of it
 // with the outer cell part of it (self-view), or its part facing each point.
 enum class Inner { whole, self, facing_part, whole_sphere, clipped_sphere, sphere_piece };
@@ -232,9 +264,14 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
     const Vec3 m(pts.nx[k], pts.ny[k], pts.nz[k]);
     const Vec3 p(pts.x[k], pts.y[k], pts.z[k]);
     switch (kind) {
-      case Inner::facing_part:
+      case Inner::facing_part: {
         terms[k] = point_to_facing_part_contour(p, m, inner, per_area * m.norm(), evals);
+        const int layout = facing_part_layout(p, inner);
+        evals += 3;
+        if (first_layout < 0) first_layout = layout;
+        layouts_differ = layouts_differ || layout != first_layout;
         break;
+      }
       case Inner::whole_sphere:
         terms[k] = point_to_whole_sphere(p, m, inner);
         ++evals;
@@ -434,13 +471,25 @@ struct Recursion {
     bool kinked = false;
     const double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations);
     const double hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked);
-    work += kContourCost * e.evaluations;
     e.value = hi;
+    double diff = std::abs(hi - lo);
+    // A silhouette generator of a cylinder or cone crossing the inner box's
+    // edge inside the cell (F ~ x₊² across that curve) makes convergence
+    // algebraic and uneven: orders 5 and 7 agreed to 1e-9 on a cell 7e-7
+    // off (coaxial cylinders at × 2, 1e-6). Two orders can agree by
+    // accident, three hardly: the next order too, and the larger of the
+    // two differences.
+    if (kinked && kind == Inner::facing_part) {
+      const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations);
+      diff = std::max(diff, std::abs(higher - hi));
+      e.value = higher;
+    }
+    work += kContourCost * e.evaluations;
     // A kink inside the cell (the tangent plane grazing the sphere's rim
     // circle: F − F_whole ~ x^(5/2)) makes convergence algebraic and uneven,
     // so two orders can agree falsely: widen (DESIGN.md §1).
-    const double safety = kinked ? 4.0 : 1.0;
-    e.error = safety * std::abs(hi - lo) + kContourInnerShare * budget;
+    const double safety = kinked ? kKinkSafety : 1.0;
+    e.error = safety * diff + kContourInnerShare * budget;
     if (e.error <= budget || !may_split) {
       e.hard = e.error > budget;
       total.add(e);

@@ -169,6 +169,35 @@ surfaces:
   for (int64_t i = 6; i < 8; ++i) expect_patch_to_surface(r, i, 0, 1, tol);
 }
 
+// Coaxial cylinders (radii 0.5 and 1, height 2) on [2, 2] grids: the inner
+// one's outside against the outer one's inside, half-turn patches partly
+// behind each other's tangent planes. Every outer point sees a φ-interval of
+// each inner patch, which ends at a silhouette generator or a box edge;
+// where the silhouette crosses the edge inside an outer cell, the outer
+// integrand has a kink (F ~ x₊²), and orders 5 and 7 once agreed to 1e-9 on
+// a cell 7e-7 off (docs/accuracy.md). By symmetry every inner patch sees
+// the same share of the outer cylinder as the whole inner one (Modest
+// App. D, configuration 45; the shared case conc_cyl_inner_to_outer).
+// Only inner → outer entries are checked, and those no third surface can
+// block: obstruction is off (the outer cylinder's view of itself would
+// need it).
+TEST_P(HardPairs, CoaxialCylindersOn2x2Grids) {
+  const double tol = GetParam();
+  ComputeOptions opt;
+  opt.solver.tolerance = tol;
+  opt.solver.enforce = Enforce::none;
+  opt.solver.obstruction = Obstruction::off;
+  const ViewFactorResult r = compute_view_factors(parse_scene(R"(
+surfaces:
+  - {name: inner, type: cylinder, center: [0, 0, 0], axis: [0, 0, 1], radius: 0.5, height: 2, patches: [2, 2]}
+  - {name: outer, type: cylinder, center: [0, 0, 0], axis: [0, 0, 1], radius: 1, height: 2, flip: true, patches: [2, 2]}
+)", "inline.yaml"), opt);
+  expect_sane(r);
+  const LD exact = 0.8252558204276483537452304L;
+  expect_surface(r, 0, 1, exact, tol);
+  for (int64_t i = 0; i < 4; ++i) expect_patch_to_surface(r, i, 1, exact, tol);
+}
+
 // A frustum closed by both end disks: bottom → top is the coaxial-disk
 // closed form; the rest follows by closure and reciprocity. The lids'
 // sectors (3 and 2) do not line up: such disk pairs once split to the
