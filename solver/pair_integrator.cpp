@@ -41,6 +41,8 @@ constexpr double kContourInnerShare = 0.05;
 constexpr int kContourCost = 4;
 // The widening of a nested estimate over a cell with a kink inside.
 constexpr double kKinkSafety = 4.0;
+// ... and over a cell whose order rule is beyond kMaxContourOrder.
+constexpr double kBeyondRuleSafety = 16.0;
 
 // Gauss order from the distance/size rule: error ≈ C ρ^(−2n) relative to the
 // pair's magnitude, ρ = δ + √(1 + δ²), δ = 2 d / h.
@@ -458,11 +460,14 @@ struct Recursion {
     const bool self = kind == Inner::self;
     const bool may_split = depth < limits.max_exact_depth && !out_of_evaluations();
     int n = kStartContourOrder;
+    bool beyond_rule = false;  // the rule's order is above the cap
     if (!self) {
       const double gap = distance_lower_bound(outer, inner);
-      if (gap > 0)
-        n = std::clamp(inner_rule_order(outer, gap, budget / magnitude(outer, inner, gap)),
-                       kStartContourOrder, kMaxContourOrder);
+      if (gap > 0) {
+        const int rule = inner_rule_order(outer, gap, budget / magnitude(outer, inner, gap));
+        beyond_rule = rule > kMaxContourOrder;
+        n = std::clamp(rule, kStartContourOrder, kMaxContourOrder);
+      }
     }
     // The rule is pessimistic for these smooth outer integrands: try its
     // order (capped) before splitting.
@@ -488,7 +493,13 @@ struct Recursion {
     // A kink inside the cell (the tangent plane grazing the sphere's rim
     // circle: F − F_whole ~ x^(5/2)) makes convergence algebraic and uneven,
     // so two orders can agree falsely: widen (DESIGN.md §1).
-    const double safety = kinked ? kKinkSafety : 1.0;
+    // A cell whose order rule asks for more than the cap (a partner nearer
+    // than the cell is long: the inside of a cone of height 1e-3 over a
+    // neighbouring sector of its base) converges geometrically at a rate
+    // close to 1, where two orders' difference underestimates the error by
+    // about 1/(1 − ρ⁻⁴): orders 16 and 18 1.8e-9 apart on cells whose sum
+    // was 1.3e-7 off. Widen it as for a kink across the cell (DESIGN.md §1).
+    const double safety = kinked ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
     e.error = safety * diff + kContourInnerShare * budget;
     if (e.error <= budget || !may_split) {
       e.hard = e.error > budget;

@@ -198,6 +198,25 @@ surfaces:
   for (int64_t i = 0; i < 4; ++i) expect_patch_to_surface(r, i, 1, exact, tol);
 }
 
+// The inside of a nearly flat cone (height 1e-3) over its base, sectors
+// lined up: the base sees only the cone, so each base patch → cone = 1 and
+// F(cone → base) = A_base/A_cone = R/ℓ. The inner-ring cone patches see
+// the neighbouring base sectors through a gap of 5e-4 to 1e-3; orders 16
+// and 18 agreed there while the rows were 1.3e-7 off at tol 1e-7 (estimate
+// 2.9e-8). At 1e-7 only: 18 s (1e-8: 23 s; docs/accuracy.md).
+TEST(HardPairsFlat, InsideANearlyFlatConeWithItsBase) {
+  const double tol = 1e-7;
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: cone, type: cone, center: [0, 0, 0], axis: [0, 0, 1], height: 0.001, base_radius: 1, top_radius: 0, flip: true, patches: [2, 3]}
+  - {name: base, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [1, 3]}
+)",
+                                   tol);
+  expect_sane(r);
+  expect_surface(r, 0, 1, 1 / std::sqrt(1 + 1e-6L), tol);  // R/ℓ, ℓ = √(1 + 0.001²)
+  for (int64_t i = 6; i < 9; ++i) expect_patch_to_surface(r, i, 0, 1, tol);
+}
+
 // A frustum closed by both end disks: bottom → top is the coaxial-disk
 // closed form; the rest follows by closure and reciprocity. The lids'
 // sectors (3 and 2) do not line up: such disk pairs once split to the
@@ -443,9 +462,8 @@ surfaces:
 
 // Degenerate but valid: a 1 × 1e-6 sliver over a unit square, a 1e-3°
 // sector of a disk facing a coaxial disk (it sees what the whole disk
-// sees), an annulus of width 1e-6. (The inside of a nearly flat cone with
-// its base, and a refined sphere resting on a refined disk, are not
-// certified yet: docs/accuracy.md.)
+// sees), an annulus of width 1e-6. (A refined sphere resting on a refined
+// disk is not certified yet: docs/accuracy.md.)
 TEST_P(HardPairs, SliverOverASquare) {
   const double tol = GetParam();
   const ViewFactorResult r = solve(R"(
