@@ -141,11 +141,7 @@ bool facing_part_is_phi_interval(const Region& q) {
   return body.kind == ConvexBody::Kind::cone && q.sign * body.outward_sign > 0;
 }
 
-double point_to_facing_part_contour(const Vec3& p, const Vec3& m, const Region& q, double tol,
-                                    int64_t& evaluations) {
-  // g(φ) = n(φ)·(p − x(h, φ)) at a fixed h is A cos φ + B sin φ + C (the
-  // normal is constant along a generator, |n| constant in φ): three values
-  // give A, B, C; q faces p where g > 0.
+FacingSinusoid facing_sinusoid(const Vec3& p, const Region& q, int64_t& evaluations) {
   const ParamBox& b = q.box;
   const double h = std::abs(q.shape->eval(b.u0, b.v0).xv.norm()) >= std::abs(q.shape->eval(b.u1, b.v0).xv.norm())
                        ? b.u0 : b.u1;
@@ -155,7 +151,14 @@ double point_to_facing_part_contour(const Vec3& p, const Vec3& m, const Region& 
   };
   const double g0 = g(0), g1 = g(0.5 * std::numbers::pi), g2 = g(std::numbers::pi);
   evaluations += 3;
-  const double C = 0.5 * (g0 + g2), A = 0.5 * (g0 - g2), B = g1 - C;
+  const double C = 0.5 * (g0 + g2);
+  return {0.5 * (g0 - g2), g1 - C, C};
+}
+
+double point_to_facing_part_contour(const Vec3& p, const Vec3& m, const Region& q, double tol,
+                                    int64_t& evaluations) {
+  const ParamBox& b = q.box;
+  const auto [A, B, C] = facing_sinusoid(p, q, evaluations);
   const double rho = std::hypot(A, B);
   std::vector<std::pair<double, double>> parts;
   if (rho <= 1e-15 * std::abs(C)) {

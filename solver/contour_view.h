@@ -32,6 +32,14 @@ double contour_segment(const Shape& shape, double u0, double v0, double du, doub
 // any point is a φ-interval of its box (two at most), found exactly.
 bool facing_part_is_phi_interval(const Region& q);
 
+// For such a q: where its generators face p, g(φ) = A cos φ + B sin φ + C > 0
+// (the normal is constant along a generator, |n| constant in φ; three
+// evaluations give A, B, C).
+struct FacingSinusoid {
+  double A = 0, B = 0, C = 0;
+};
+FacingSinusoid facing_sinusoid(const Vec3& p, const Region& q, int64_t& evaluations);
+
 // |m|·F(p → q) for such a q whose every point lies in front of p's tangent
 // plane: the contour integral over the φ-intervals of q that face p.
 double point_to_facing_part_contour(const Vec3& p, const Vec3& m, const Region& q, double tol,

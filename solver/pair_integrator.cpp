@@ -205,18 +205,11 @@ void split_away_from(const Region& r, const Region& other, Region& c1, Region& c
 // patch faces p. Where a silhouette generator crosses a box edge inside an
 // outer cell, or the patch turns wholly towards or away, the outer integrand
 // has a kink (F ~ x₊² across it: the inner cosine vanishes linearly at the
-// silhouette), and two Gauss orders can agree falsely. (The same interval
-// as contour_view.cpp computes, kept here so that file stays untouched.)
-int facing_part_layout(const Vec3& p, const Region& q) {
+// silhouette), and two Gauss orders can agree falsely. The interval is the
+// one point_to_facing_part_contour integrates over (contour_view.h).
+int facing_part_layout(const Vec3& p, const Region& q, int64_t& evaluations) {
   const ParamBox& b = q.box;
-  const double h = std::abs(q.shape->eval(b.u0, b.v0).xv.norm()) >= std::abs(q.shape->eval(b.u1, b.v0).xv.norm())
-                       ? b.u0 : b.u1;
-  const auto g = [&](double phi) {
-    const SurfacePoint s = q.shape->eval(h, phi);
-    return q.sign * s.xu.cross(s.xv).dot(p - s.x);
-  };
-  const double g0 = g(0), g1 = g(0.5 * std::numbers::pi), g2 = g(std::numbers::pi);
-  const double C = 0.5 * (g0 + g2), A = 0.5 * (g0 - g2), B = g1 - C;
+  const auto [A, B, C] = facing_sinusoid(p, q, evaluations);
   const double rho = std::hypot(A, B);
   if (rho <= 1e-15 * std::abs(C) || C >= rho || -C >= rho) return C > 0 ? 1 : 2;
   const double psi = std::atan2(B, A), alpha = std::acos(std::clamp(-C / rho, -1.0, 1.0));
@@ -268,8 +261,7 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
     switch (kind) {
       case Inner::facing_part: {
         terms[k] = point_to_facing_part_contour(p, m, inner, per_area * m.norm(), evals);
-        const int layout = facing_part_layout(p, inner);
-        evals += 3;
+        const int layout = facing_part_layout(p, inner, evals);
         if (first_layout < 0) first_layout = layout;
         layouts_differ = layouts_differ || layout != first_layout;
         break;
