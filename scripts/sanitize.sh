@@ -11,13 +11,17 @@
 #                                    the same scenes at several thread counts
 #                                    (95-130 s each sanitized; bit-identity is a
 #                                    property of the unsanitized build anyway)
+#   HardPairs.*/tol1e8, HardPairsFlat.*, HardPairsAt1e6.SphereTouchingADiskWithFinerGrids
+#                                    the hard scenes at 1e-8, the flat cone, the finer
+#                                    touching grid: the same paths as their 1e-6 runs
+#                                    (which stay), only deeper (25-275 s each sanitized)
 #   examples.consumer_builds_against_installed_package
 #                                    links the installed (sanitized) library into an
 #                                    unsanitized program: a build test, run unsanitized
 # A sanitizer report fails the test that triggered it (and so this script).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exclude='^examples\.consumer|^Shared/|^Cli\.SameDatasetsForAnyThreadCount$|^Cli\.H5pyFindsEverySpecDataset$|^Determinism\.|^Assembly\.IdenticalForAnyThreadCount$'
+exclude='^examples\.consumer|^Shared/|^Cli\.SameDatasetsForAnyThreadCount$|^Cli\.H5pyFindsEverySpecDataset$|^Determinism\.|^Assembly\.IdenticalForAnyThreadCount$|^Tolerances/HardPairs\..*/tol1e8( |$)|^HardPairsFlat\.|^HardPairsAt1e6\.SphereTouchingADiskWithFinerGrids$'
 cmake -S . -B build-asan -DVFSOLVE_SANITIZE=ON
 cmake --build build-asan -j2
 ctest --test-dir build-asan --output-on-failure -j2 -E "$exclude"
