@@ -12,12 +12,14 @@
 #include "io/scene.h"
 #include "solver/compute.h"
 #include "tests/hard_pair_references.h"
+#include "tests/result_checks.h"
 
 namespace vfs {
 namespace {
 
 using reference::LD;
 using reference::kPi;
+using testing::expect_surface;
 
 // Every scene here is unobstructed (convex enclosures, pairs of convex or
 // planar surfaces): the solver must see that and integrate without rays.
@@ -58,20 +60,6 @@ void expect_patch_to_surface(const ViewFactorResult& r, int64_t i, int t, LD exa
   const double err = std::abs(f - double(exact));
   EXPECT_LE(err, tol) << i << " -> surface " << t << ": " << f << " exact " << double(exact);
   EXPECT_GE(est, err) << i << " -> surface " << t << ": estimate below the error";
-}
-
-// Surface s → t, the estimate area-weighted like the factor.
-void expect_surface(const ViewFactorResult& r, int s, int t, LD exact, double tol) {
-  const double err = std::abs(r.surface_view_factors(s, t) - double(exact));
-  EXPECT_LE(err, tol) << s << " -> " << t << ": " << r.surface_view_factors(s, t) << " exact "
-                      << double(exact);
-  double est = 0, area = 0;
-  for (int64_t i = r.first_patch[s]; i < r.first_patch[s] + r.patch_count[s]; ++i) {
-    area += r.patch_area[i];
-    for (int64_t j = r.first_patch[t]; j < r.first_patch[t] + r.patch_count[t]; ++j)
-      est += r.patch_area[i] * r.error_estimates(i, j);
-  }
-  EXPECT_GE(est / area, err) << s << " -> " << t << ": estimate below the error";
 }
 
 std::string num(LD x) {

@@ -11,10 +11,14 @@
 
 #include "io/scene.h"
 #include "solver/compute.h"
+#include "tests/hard_pair_references.h"
+#include "tests/result_checks.h"
 #include "validation/suite.h"
 
 namespace vfs {
 namespace {
+
+using testing::expect_surface;
 
 std::vector<std::string> scenes(const std::set<std::string>& leave_out = {}) {
   std::vector<std::string> out;
@@ -126,37 +130,6 @@ void expect_sane(const ViewFactorResult& r) {
     }
 }
 
-// Surface factor s → t within tol of `exact`, the area-weighted estimate
-// not below the actual error.
-void expect_surface(const ViewFactorResult& r, int s, int t, long double exact, double tol) {
-  const double err = std::abs(r.surface_view_factors(s, t) - double(exact));
-  EXPECT_LE(err, tol) << s << " -> " << t << ": " << r.surface_view_factors(s, t) << " exact "
-                      << double(exact);
-  double est = 0, area = 0;
-  for (int64_t i = r.first_patch[s]; i < r.first_patch[s] + r.patch_count[s]; ++i) {
-    area += r.patch_area[i];
-    for (int64_t j = r.first_patch[t]; j < r.first_patch[t] + r.patch_count[t]; ++j)
-      est += r.patch_area[i] * r.error_estimates(i, j);
-  }
-  EXPECT_GE(est / area, err) << s << " -> " << t << ": estimate below the actual error";
-}
-
-// Aligned parallel rectangles a × b at gap c (Howell C-11), in long double:
-// at c = 1e-3 its terms are 1e6 times the result.
-long double parallel_rectangles(long double a, long double b, long double c) {
-  const long double X = a / c, Y = b / c, x = 1 + X * X, y = 1 + Y * Y;
-  return 2 / (std::numbers::pi_v<long double> * X * Y) *
-         (0.5L * std::log(x * y / (x + Y * Y)) + X * std::sqrt(y) * std::atan(X / std::sqrt(y)) +
-          Y * std::sqrt(x) * std::atan(Y / std::sqrt(x)) - X * std::atan(X) - Y * std::atan(Y));
-}
-
-// Coaxial parallel disks r1 → r2 at distance h (Howell C-41), the
-// cancellation-free form 2 (R2/R1)² / (X + √(X² − 4 (R2/R1)²)).
-long double coaxial_disks(long double r1, long double r2, long double h) {
-  const long double R1 = r1 / h, R2 = r2 / h, X = 1 + (1 + R2 * R2) / (R1 * R1), c = (R2 / R1) * (R2 / R1);
-  return 2 * c / (X + std::sqrt(X * X - 4 * c));
-}
-
 TEST(ThinGaps, ParallelSquaresAtGap1e3WithFinePatchGrids) {
   // gap/size 1e-3 (the issue's thin gap), 6 × 6 patches each (rotated
   // against each other): each near patch pair within its budget.
@@ -167,11 +140,11 @@ surfaces:
 )",
                                    1e-6);
   expect_sane(r);
-  expect_surface(r, 0, 1, parallel_rectangles(1, 1, 1e-3L), 1e-6);
+  expect_surface(r, 0, 1, reference::aligned_parallel(1, 1, 1e-3L), 1e-6);
   // A patch pair: the lower corner patch (1/6 × 1/6) to the upper patch
   // right above it (the upper grid's patch 0 is the same corner).
   const long double a = 1.0L / 6;
-  EXPECT_NEAR(r.view_factors(0, 36), double(parallel_rectangles(a, a, 1e-3L)), 1e-6);
+  EXPECT_NEAR(r.view_factors(0, 36), double(reference::aligned_parallel(a, a, 1e-3L)), 1e-6);
 }
 
 // Few patches at gap/size 1e-3: patches of a plate sit edge to edge, so an
@@ -189,11 +162,11 @@ surfaces:
 )",
                                    1e-6);
   expect_sane(r);
-  expect_surface(r, 0, 1, parallel_rectangles(1, 1, 1e-3L), 1e-6);
+  expect_surface(r, 0, 1, reference::aligned_parallel(1, 1, 1e-3L), 1e-6);
   // The corner patches, one right above the other.
   const long double a = 1.0L / patches;
   const int64_t corner = int64_t(patches) * patches;
-  const double exact = double(parallel_rectangles(a, a, 1e-3L));
+  const double exact = double(reference::aligned_parallel(a, a, 1e-3L));
   EXPECT_NEAR(r.view_factors(0, corner), exact, 1e-6);
   EXPECT_GE(r.error_estimates(0, corner), std::abs(r.view_factors(0, corner) - exact));
 }
@@ -209,7 +182,7 @@ surfaces:
 )",
                                    1e-6);
   expect_sane(r);
-  expect_surface(r, 0, 1, coaxial_disks(1, 1, 1e-3L), 1e-6);
+  expect_surface(r, 0, 1, reference::coaxial_disks(1, 1, 1e-3L), 1e-6);
 }
 
 TEST(Degenerate, DiskOfRadius1e6Beside1e3) {
@@ -222,7 +195,7 @@ surfaces:
 )",
                                    1e-6);
   expect_sane(r);
-  const long double f = coaxial_disks(1e-6L, 1e3L, 1);
+  const long double f = reference::coaxial_disks(1e-6L, 1e3L, 1);
   expect_surface(r, 0, 1, f, 1e-6);
   EXPECT_NEAR(r.surface_view_factors(1, 0), double(f * 1e-18L), 1e-6);
 }
