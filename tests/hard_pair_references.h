@@ -9,6 +9,8 @@
 #include <numbers>
 #include <vector>
 
+#include "bench/closed_forms.h"
+
 namespace vfs::reference {
 
 using LD = long double;
@@ -19,22 +21,9 @@ constexpr LD kPi = std::numbers::pi_v<LD>;
 inline LD x_log(LD x, LD arg) { return x == 0 || arg == 0 ? 0 : x * std::log(arg); }
 
 // Parallel rectangles [x1, x2] × [y1, y2] at z = 0 and [ξ1, ξ2] × [η1, η2] at
-// z = c, facing each other: A1 F12 (Howell C-12, the general parallel sum).
-inline LD parallel_exchange(LD x1, LD x2, LD y1, LD y2, LD xi1, LD xi2, LD eta1, LD eta2, LD c) {
-  const LD xs[2] = {x1, x2}, ys[2] = {y1, y2}, xis[2] = {xi1, xi2}, etas[2] = {eta1, eta2};
-  LD sum = 0;
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j)
-      for (int k = 0; k < 2; ++k)
-        for (int l = 0; l < 2; ++l) {
-          const LD u = xs[i] - xis[k], v = ys[j] - etas[l];
-          const LD su = std::sqrt(v * v + c * c), sv = std::sqrt(u * u + c * c);
-          const LD g = u * su * std::atan(u / su) + v * sv * std::atan(v / sv) -
-                       0.5L * c * c * std::log(u * u + v * v + c * c);
-          sum += ((i + j + k + l) % 2 ? -1 : 1) * g;
-        }
-  return sum / (2 * kPi);
-}
+// z = c, facing each other: A1 F12 (the general parallel corner sum, in
+// long double, shared with the benchmarks' error columns).
+using bench::parallel_exchange;
 
 // Perpendicular rectangles sharing the y axis direction: rectangle 1 at
 // distances [p1, p2] from the planes' common line and y ∈ [y1, y2];
