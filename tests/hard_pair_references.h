@@ -16,10 +16,6 @@ namespace vfs::reference {
 using LD = long double;
 constexpr LD kPi = std::numbers::pi_v<LD>;
 
-// x · log(x) style terms vanish at 0: the closed forms sum them at shared
-// edges and corners.
-inline LD x_log(LD x, LD arg) { return x == 0 || arg == 0 ? 0 : x * std::log(arg); }
-
 // Parallel rectangles [x1, x2] × [y1, y2] at z = 0 and [ξ1, ξ2] × [η1, η2] at
 // z = c, facing each other: A1 F12 (the general parallel corner sum, in
 // long double, shared with the benchmarks' error columns).
@@ -28,20 +24,9 @@ using bench::parallel_exchange;
 // Perpendicular rectangles sharing the y axis direction: rectangle 1 at
 // distances [p1, p2] from the planes' common line and y ∈ [y1, y2];
 // rectangle 2 at distances [q1, q2] and y ∈ [η1, η2], facing each other:
-// A1 F12 (Howell C-17, the general perpendicular sum).
-inline LD perpendicular_exchange(LD p1, LD p2, LD y1, LD y2, LD eta1, LD eta2, LD q1, LD q2) {
-  const LD ps[2] = {p1, p2}, ys[2] = {y1, y2}, etas[2] = {eta1, eta2}, qs[2] = {q1, q2};
-  LD sum = 0;
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j)
-      for (int k = 0; k < 2; ++k)
-        for (int l = 0; l < 2; ++l) {
-          const LD w = ys[j] - etas[k], d2 = ps[i] * ps[i] + qs[l] * qs[l], d = std::sqrt(d2);
-          const LD g = (d == 0 ? 0 : w * d * std::atan(w / d)) - 0.25L * x_log(d2 - w * w, d2 + w * w);
-          sum += ((i + j + k + l) % 2 ? -1 : 1) * g;
-        }
-  return sum / (2 * kPi);
-}
+// A1 F12 (Howell C-17, the general perpendicular sum, shared with the
+// benchmarks like the parallel one).
+using bench::perpendicular_exchange;
 
 // Aligned parallel rectangles a × b at gap c (Howell C-11).
 inline LD aligned_parallel(LD a, LD b, LD c) {
