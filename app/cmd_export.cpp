@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.h"
+#include "app/output_path.h"
 #include "io/atomic_text_file.h"
 #include "io/export_csv.h"
 #include "io/export_elmer.h"
@@ -21,7 +22,7 @@ std::vector<double> patch_emissivity(const ViewFactorResult& r, const std::strin
   std::vector<double> eps(r.patch_area.size(), 0.9);
   if (r.scene_text.empty()) return eps;
   try {
-    const Scene scene = parse_scene(r.scene_text, file + " (its 'scene' attribute)");
+    const Scene scene = parse_stored_scene(r.scene_text, file + " (its 'scene' attribute)");
     std::map<std::string, double> by_name;
     for (const Surface& s : scene.surfaces)
       if (s.emissivity) by_name[s.name] = *s.emissivity;
@@ -46,6 +47,8 @@ std::string patch_table_path(const std::string& output) {
 }  // namespace
 
 int export_result(const ExportArgs& a) {
+  refuse_bad_output(a.output, {a.file});
+  if (a.format == "csv") refuse_bad_output(patch_table_path(a.output), {a.file, a.output}, "the patch table");
   const ViewFactorResult r = read_result(a.file);
   if (a.format == "elmer") {
     write_text_atomically(a.output, [&](std::ostream& o) { write_elmer_view_factors(r, o); });

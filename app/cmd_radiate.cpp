@@ -31,7 +31,7 @@ SceneSource scene_for(const RadiateArgs& a, const ViewFactorResult& r) {
   if (r.scene_text.empty())
     throw InputError(a.file + ": attribute 'scene': missing or empty; give the scene with -s");
   const std::string label = a.file + " (its 'scene' attribute)";
-  return {parse_scene(r.scene_text, label), label};
+  return {parse_stored_scene(r.scene_text, label), label};
 }
 
 LinearSolver solver_choice(const std::string& s) {

@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/interrupt.h"
+#include "app/output_path.h"
 #include "io/result_file.h"
 #include "io/scene.h"
 #include "solver/compute.h"
@@ -30,6 +31,9 @@ E parse_enum(const std::string& s, std::initializer_list<std::pair<const char*, 
 
 int run(const RunArgs& a) {
   Scene scene = load_scene(a.scene);
+  std::vector<std::string> inputs{a.scene};
+  for (const Surface& surf : scene.surfaces) inputs.push_back(surf.source_file);
+  refuse_bad_output(a.output, inputs);
   SolverSettings& s = scene.solver;
   if (a.tol) s.tolerance = *a.tol;
   if (a.order) s.order = *a.order;
@@ -123,8 +127,8 @@ int run(const RunArgs& a) {
     fmt::print("vfsolve run: {} -> {}\n", a.scene, a.output);
     fmt::print("  surfaces {}, patches {}, pairs {} ({} culled, {} hard)\n", r.surface_names.size(),
                r.patch_area.size(), r.pairs, rep.pairs_culled, r.pairs_hard);
-    fmt::print("  time {:.3f} s on {} threads, {:.3g} kernel evaluations\n", r.seconds, threads,
-               double(r.kernel_evaluations));
+    fmt::print("  time {:.3f} s on {} thread{}, {:.3g} kernel evaluations\n", r.seconds, threads,
+               threads == 1 ? "" : "s", double(r.kernel_evaluations));
     if (s.order > 0)
       fmt::print("  method: fixed {}-point Gauss (seed 2AI), no error estimate\n", s.order);
     else

@@ -2,7 +2,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "io/scene.h"
 
 int main(int argc, char** argv) {
@@ -14,8 +17,12 @@ int main(int argc, char** argv) {
   auto* run_cmd = cli.add_subcommand("run", "compute view factors of a scene");
   run_cmd->add_option("scene", run_args.scene, "scene file (YAML or JSON)")->required();
   run_cmd->add_option("-o,--output", run_args.output, "result file (HDF5)")->required();
-  run_cmd->add_option("--tol", run_args.tol, "target absolute error of each view factor")
-      ->check(CLI::PositiveNumber);
+  const auto tolerance = number_check(vfs::tolerance_problem, "TOLERANCE");
+  const auto non_negative = number_check(
+      [](double x) { return x >= 0 && std::isfinite(x) ? "" : fmt::format("must be a finite number >= 0, got {}", x); },
+      "NON-NEGATIVE");
+  run_cmd->add_option("--tol", run_args.tol, "target absolute error of each view factor (1e-15 to below 1)")
+      ->check(tolerance);
   run_cmd->add_option("--order", run_args.order, "fixed Gauss order (no adaptivity)")
       ->check(CLI::Range(1, 256));
   run_cmd->add_option("--threads", run_args.threads, "OpenMP threads")->check(CLI::Range(1, 4096));
@@ -28,7 +35,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--storage", run_args.storage, "dense|sparse (result view factors)")
       ->check(CLI::IsMember({"dense", "sparse"}));
   run_cmd->add_option("--drop", run_args.drop, "drop view factors below X (reciprocity kept)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_check(vfs::drop_problem, "DROP"));
   run_cmd->add_flag("-q,--quiet", run_args.quiet, "no progress output");
   run_cmd->add_flag("--force-closure", run_args.force_closure,
                     "accept a scene declared closed whose raw row sums are far from 1");
@@ -38,7 +45,7 @@ int main(int argc, char** argv) {
   check_cmd->add_option("file", check_args.file, "result file (HDF5)")->required();
   check_cmd->add_option("--max-error", check_args.max_error,
                         "exit 1 if a residual exceeds this (default: the file's tolerance)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative);
 
   RadiateArgs radiate_args;
   auto* radiate_cmd = cli.add_subcommand("radiate", "grey diffuse heat exchange (radiosity solve)");
@@ -69,20 +76,21 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("--csv", validate_args.csv, "write every check as CSV");
   validate_cmd->add_option("--plot", validate_args.plot, "write error against time as SVG");
   validate_cmd->add_option("--tol", validate_args.tolerances, "tolerances (default 1e-4 1e-6 1e-8 1e-10)")
-      ->check(CLI::PositiveNumber);
+      ->check(tolerance);
   validate_cmd->add_option("--refine", validate_args.refines, "patch-grid multipliers (default 1 3)")
       ->check(CLI::Range(1, 64));
   validate_cmd->add_option("--order", validate_args.orders, "also run the plain seed method at these orders")
       ->check(CLI::Range(1, 256));
   validate_cmd->add_option("--case", validate_args.cases, "only cases whose name contains this");
-  validate_cmd->add_option("--threads", validate_args.threads)->check(CLI::Range(1, 4096));
+  validate_cmd->add_option("--threads", validate_args.threads, "OpenMP threads")->check(CLI::Range(1, 4096));
 
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
-    cli.exit(e);
+    // CLI11's message names the option; the prefix matches every other error.
+    fmt::print(stderr, "error: {}\nRun with --help for more information.\n", e.what());
     return 2;
   }
   try {

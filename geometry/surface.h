@@ -21,6 +21,7 @@ struct Surface {
   std::optional<double> emissivity;
   std::optional<double> temperature;
   std::optional<double> heat_flux;
+  std::string source_file;                    // the mesh file read (type mesh), else empty
 
   double area() const;
   int patch_count() const { return blocker ? 0 : int(pieces.size()) * nu * nv; }

@@ -486,12 +486,12 @@ Pieces facet_pieces(const std::vector<Vec3>& f) {
 }
 
 // The groups of a mesh file as pieces, after `scale` and `translate`; the
-// file is relative to the scene file's folder.
+// file is relative to the scene file's folder (`read`: the path opened).
 struct MeshPieces {
   std::string group;  // "" for the whole file
   Pieces pieces;
 };
-std::vector<MeshPieces> build_mesh(const Map& m) {
+std::vector<MeshPieces> build_mesh(const Map& m, std::string& read) {
   const Field ffile = m.need("file");
   const std::string name = text(ffile);
   if (name.empty()) ffile.fail("must not be empty");
@@ -502,6 +502,7 @@ std::vector<MeshPieces> build_mesh(const Map& m) {
   Vec3 shift = Vec3::Zero();
   if (const auto f = m.get("translate")) shift = vec3(*f);
   std::vector<MeshGroup> groups;
+  read = file.string();
   try {
     groups = read_mesh_file(file.string());
   } catch (const MeshError& e) {
@@ -621,7 +622,7 @@ std::vector<Surface> parse_surface(const YAML::Node& node, size_t index, const s
   std::vector<MeshPieces> mesh_groups;
   try {
     if (is_mesh) {
-      mesh_groups = build_mesh(m);
+      mesh_groups = build_mesh(m, s.source_file);
       for (const MeshPieces& g : mesh_groups) s.pieces.insert(s.pieces.end(), g.pieces.begin(), g.pieces.end());
     } else {
       s.pieces = info->build(m);
@@ -665,7 +666,10 @@ SolverSettings parse_solver(const Field& block, const std::string& file) {
   m.only({"tolerance", "order", "obstruction", "enforce", "enclosure", "storage", "drop"},
          "in solver");
   SolverSettings s;
-  if (const auto f = m.get("tolerance")) s.tolerance = positive(*f);
+  if (const auto f = m.get("tolerance")) {
+    s.tolerance = number(*f);
+    if (const std::string p = tolerance_problem(s.tolerance); !p.empty()) f->fail(p);
+  }
   if (const auto f = m.get("order")) {
     const bool is_auto = f->node.IsScalar() && f->node.Scalar() == "auto";
     s.order = is_auto ? 0 : count(*f, f->node, "", "'auto' or an integer >= 1");
@@ -689,7 +693,10 @@ SolverSettings parse_solver(const Field& block, const std::string& file) {
   // Extensions (docs/usage.md): result storage and dropping of small factors.
   if (const auto f = m.get("storage"))
     s.storage = choice(*f, {"dense", "sparse"}) == "sparse" ? Storage::sparse : Storage::dense;
-  if (const auto f = m.get("drop")) s.drop = nonnegative(*f);
+  if (const auto f = m.get("drop")) {
+    s.drop = number(*f);
+    if (const std::string p = drop_problem(s.drop); !p.empty()) f->fail(p);
+  }
   return s;
 }
 
@@ -763,6 +770,21 @@ Scene load_scene(const std::string& path) {
   if (in.bad()) throw InputError(path + ": cannot read: " + std::strerror(errno));
   if (is_vs3_path(path)) return parse_vs3(ss.str(), path);
   return parse_scene(ss.str(), path);
+}
+
+std::string tolerance_problem(double t) {
+  if (!(t >= 1e-15 && t < 1))
+    return "must be a number from 1e-15 to below 1, got " + num(t);
+  return "";
+}
+
+std::string drop_problem(double d) {
+  if (!(d >= 0 && d < 1)) return "must be a number from 0 to below 1, got " + num(d);
+  return "";
+}
+
+Scene parse_stored_scene(const std::string& text, const std::string& label) {
+  return looks_like_vs3(text) ? parse_vs3(text, label) : parse_scene(text, label);
 }
 
 }  // namespace vfs

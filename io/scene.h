@@ -21,6 +21,13 @@ enum class Obstruction { automatic, on, off };
 enum class Enclosure { automatic, yes, no };
 enum class Storage { dense, sparse };  // of the result's view factors
 
+// What is wrong with a tolerance, or "" when it is usable: a finite number
+// from 1e-15 (below it double precision cannot certify a view factor) to
+// below 1 (view factors lie in [0, 1]). Scene files and --tol alike.
+std::string tolerance_problem(double tolerance);
+// The same for a drop threshold: finite, >= 0 and below 1.
+std::string drop_problem(double drop);
+
 struct SolverSettings {
   double tolerance = 1e-6;
   int order = 0;  // 0 = auto (adaptive to `tolerance`); N > 0 = fixed Gauss order
@@ -46,6 +53,8 @@ struct Scene {
 Scene load_scene(const std::string& path);
 // Same, from text; `path` is used in messages and to resolve relative files.
 Scene parse_scene(const std::string& text, const std::string& path);
+// A scene stored in a result's `scene` attribute: YAML/JSON or View3D text.
+Scene parse_stored_scene(const std::string& text, const std::string& label);
 
 const char* to_string(Enforce e);
 const char* to_string(Obstruction o);

@@ -56,6 +56,18 @@ bool is_vs3_path(const std::string& path) {
   return ext == ".vs3";
 }
 
+bool looks_like_vs3(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> t = tokens(line);
+    if (t.empty()) continue;
+    // A YAML scene's first token is a mapping key ("surfaces:"), a comment or JSON.
+    return t[0].size() == 1 && std::string("TCFVSOE").find(t[0][0]) != std::string::npos;
+  }
+  return false;
+}
+
 Scene parse_vs3(const std::string& text, const std::string& path) {
   Scene scene;
   scene.path = path;

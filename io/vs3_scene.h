@@ -12,6 +12,10 @@ namespace vfs {
 
 // Whether `path` names a View3D file (extension .vs3, any case).
 bool is_vs3_path(const std::string& path);
+// Whether a scene's text is View3D input rather than YAML (its first line
+// that is not blank or a comment is one of View3D's one-letter records),
+// for scenes read back from a result's `scene` attribute.
+bool looks_like_vs3(const std::string& text);
 
 // Throws InputError naming the file, the line and the field at fault.
 Scene parse_vs3(const std::string& text, const std::string& path);

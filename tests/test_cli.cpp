@@ -290,3 +290,77 @@ TEST_F(Cli, ValidateWritesTableCsvAndPlot) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string read_file(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_F(Cli, NanAndVacuousNumbersAreRefusedNamingTheOption) {
+  const std::string scene = write("two.yaml", kTwoSquares);
+  for (const std::string opt : {"--tol nan", "--tol 0", "--tol 2", "--tol 1e-300", "--drop nan", "--drop -1"}) {
+    const CommandResult r = vfsolve("run " + scene + " -o " + path("out.h5") + " " + opt);
+    EXPECT_EQ(r.status, 2) << opt << ": " << r.output;
+    EXPECT_NE(r.output.find("error: " + opt.substr(0, opt.find(' ')) + ":"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.h5"))) << opt;
+  }
+  // The scene file's tolerance follows the same rule.
+  const std::string nan_scene = write("nan.yaml", std::string("solver:\n  tolerance: 2\n") + kTwoSquares);
+  const CommandResult r = vfsolve("run " + nan_scene + " -o " + path("out.h5"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("tolerance"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {
+  const std::string scene = write("two.yaml", kTwoSquares);
+  const std::string before = read_file(scene);
+  for (const std::string out : {scene, dir_.string() + "/./two.yaml"}) {
+    const CommandResult r = vfsolve("run " + scene + " -o " + out);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("is the input file"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(read_file(scene), before);
+  // A mesh the scene reads counts as an input too.
+  fs::copy_file(std::string(VFSOLVE_SOURCE_DIR) + "/tests/data/facing_squares.stl", path("m.stl"));
+  const std::string mesh_before = read_file(path("m.stl"));
+  const std::string mesh_scene = write("m.yaml", "surfaces:\n  - name: m\n    type: mesh\n    file: m.stl\n");
+  EXPECT_EQ(vfsolve("run " + mesh_scene + " -o " + path("m.stl")).status, 2);
+  EXPECT_EQ(read_file(path("m.stl")), mesh_before);
+  // An empty path, a folder: refused up front, with the option named.
+  for (const std::string out : {std::string("''"), dir_.string()}) {
+    const CommandResult r = vfsolve("run " + scene + " -o " + out);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("error: -o"), std::string::npos) << r.output;
+  }
+  // export: the result file is its input.
+  ASSERT_EQ(vfsolve("run " + scene + " -o " + path("r.h5") + " --quiet").status, 0);
+  const std::string result_before = read_file(path("r.h5"));
+  EXPECT_EQ(vfsolve("export " + path("r.h5") + " --format csv -o " + path("r.h5")).status, 2);
+  EXPECT_EQ(read_file(path("r.h5")), result_before);
+  EXPECT_FALSE(fs::exists(path("r.patches.h5")));
+}
+
+TEST_F(Cli, AResultOfAView3dFileExportsItsEmissivities) {
+  // The unit cube of tests/data with emit 0.5 on every face.
+  std::string vs3 = read_file(std::string(VFSOLVE_SOURCE_DIR) + "/tests/data/unit_cube.vs3");
+  for (size_t at; (at = vs3.find(" 0.9 ")) != std::string::npos;) vs3.replace(at, 5, " 0.5 ");
+  const std::string scene = write("cube.vs3", vs3);
+  ASSERT_EQ(vfsolve("run " + scene + " -o " + path("c.h5") + " --quiet").status, 0);
+  const CommandResult r = vfsolve("export " + path("c.h5") + " --format view3d -o " + path("c.vf"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  std::ifstream in(path("c.vf"));
+  std::string header;
+  std::getline(in, header);
+  std::vector<double> values;
+  for (double x; in >> x;) values.push_back(x);
+  const size_t n = 6;
+  ASSERT_EQ(values.size(), n + n * n + n);
+  for (size_t k = n + n * n; k < values.size(); ++k) EXPECT_EQ(values[k], 0.5);
+}
