@@ -66,7 +66,7 @@ struct ViewFactorResult {
   double seconds = 0;
   // Extras (also attributes): counts and the worst estimated error.
   int64_t pairs = 0;           // unordered patch pairs, a patch with itself included: N (N + 1) / 2
-  int64_t pairs_hard = 0;      // flagged hard (touching, shared edge, self-view, near)
+  int64_t pairs_hard = 0;      // estimate over the pair's tolerance share: not certified
   int64_t kernel_evaluations = 0;
   double max_error_estimate = 0;
   // Obstruction by third surfaces: the setting that ran ("auto", "on",

@@ -142,7 +142,12 @@ AssemblyCounts assemble(const Scene& scene, const PatchLayout& layout,
         e.evaluations += rc.evaluations;
         rays += rc.rays;
         evals += e.evaluations;
-        hard += e.hard ? 1 : 0;
+        // Hard: the estimate is over the pair's share of the tolerance (a
+        // best-effort leaf within it, e.g. a 2⁻⁴⁸ sliver at a shared edge,
+        // does not make the pair uncertified).
+        if (options.order == 0 &&
+            e.error > kBudgetShare * options.tolerance * std::min(P[i].area, P[j].area))
+          ++hard;
         // Never below the round-off of the sum itself.
         e.error += 64 * kEpsilon * std::abs(e.value);
         if (e.value != 0.0 || e.error != 0.0) row.push_back({j, e.value, e.error});

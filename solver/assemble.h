@@ -40,7 +40,7 @@ using UpperRowSink = std::function<void(int64_t i, std::span<const UpperEntry> u
 struct AssemblyCounts {
   int64_t pairs = 0;           // unordered pairs (i, j >= i): all N (N + 1) / 2
   int64_t pairs_culled = 0;    // found unable to see each other before any point was evaluated
-  int64_t pairs_hard = 0;      // with a leaf that could not be certified
+  int64_t pairs_hard = 0;      // estimate over the pair's share of the tolerance
   int64_t evaluations = 0;     // kernel evaluations
   // Obstruction classes of the pairs that face each other (all unobstructed
   // when no occluders were given), and the shadow rays cast.

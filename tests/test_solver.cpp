@@ -143,6 +143,20 @@ TEST(Assembly, ReciprocityHoldsByConstruction) {
   EXPECT_LE(r.max_reciprocity_error, 1e-15);
 }
 
+// Perpendicular rectangles sharing an edge: the edge's last slivers go
+// through a best-effort leaf whose part is far inside the budget, so the
+// pair is certified and not counted hard (it was, with an estimate of 3e-13).
+TEST(Assembly, PairsHardCountsOnlyPairsOverTheirBudget) {
+  const Scene scene = parse_scene(R"(
+surfaces:
+  - {name: a, type: rectangle, origin: [0, 0, 0], u: [2, 0, 0], v: [0, 3, 0]}
+  - {name: b, type: rectangle, origin: [0, 0, 0], u: [0, 0, 1.5], v: [2, 0, 0]}
+)", "perpendicular.yaml");
+  const ViewFactorResult r = compute_view_factors(scene, ComputeOptions{});
+  EXPECT_EQ(r.pairs_hard, 0);
+  EXPECT_LE(r.max_error_estimate, 0.25 * 1e-6);
+}
+
 TEST(Assembly, IdenticalForAnyThreadCount) {
   const Scene scene = two_plates_and_a_cylinder();
   ComputeOptions one, two, three;
