@@ -155,26 +155,52 @@ FacingSinusoid facing_sinusoid(const Vec3& p, const Region& q, int64_t& evaluati
   return {0.5 * (g0 - g2), g1 - C, C};
 }
 
-double point_to_facing_part_contour(const Vec3& p, const Vec3& m, const Region& q, double tol,
-                                    int64_t& evaluations) {
-  const ParamBox& b = q.box;
-  const auto [A, B, C] = facing_sinusoid(p, q, evaluations);
+std::vector<std::pair<double, double>> positive_phi_intervals(const FacingSinusoid& g, double v0, double v1) {
+  const auto [A, B, C] = g;
   const double rho = std::hypot(A, B);
   std::vector<std::pair<double, double>> parts;
   if (rho <= 1e-15 * std::abs(C)) {
-    if (C > 0) parts.push_back({b.v0, b.v1});
+    if (C > 0) parts.push_back({v0, v1});
   } else if (C >= rho) {
-    parts.push_back({b.v0, b.v1});
-  } else if (-C < rho) {    // Facing where cos(φ − ψ) > −C/ρ: ψ ± α, intersected with the box
+    parts.push_back({v0, v1});
+  } else if (-C < rho) {
+    // Positive where cos(φ − ψ) > −C/ρ: ψ ± α, intersected with [v0, v1]
     // (over every period that meets it).
     const double psi = std::atan2(B, A), alpha = std::acos(std::clamp(-C / rho, -1.0, 1.0));
     const double period = 2 * std::numbers::pi;
-    const double k0 = std::floor((b.v0 - (psi + alpha)) / period);
-    for (double k = k0; psi - alpha + k * period < b.v1; ++k) {
-      const double lo = std::max(b.v0, psi - alpha + k * period);
-      const double hi = std::min(b.v1, psi + alpha + k * period);
+    const double k0 = std::floor((v0 - (psi + alpha)) / period);
+    for (double k = k0; psi - alpha + k * period < v1; ++k) {
+      const double lo = std::max(v0, psi - alpha + k * period);
+      const double hi = std::min(v1, psi + alpha + k * period);
       if (hi > lo) parts.push_back({lo, hi});
     }
+  }
+  return parts;
+}
+
+FacingSinusoid front_sinusoid(const Vec3& p, const Vec3& m, const Region& q, int64_t& evaluations) {
+  const double h = 0.5 * (q.box.u0 + q.box.u1);
+  const auto f = [&](double phi) { return m.dot(q.shape->eval(h, phi).x - p); };
+  const double f0 = f(0), f1 = f(0.5 * std::numbers::pi), f2 = f(std::numbers::pi);
+  evaluations += 3;
+  const double C = 0.5 * (f0 + f2);
+  return {0.5 * (f0 - f2), f1 - C, C};
+}
+
+double point_to_facing_part_contour(const Vec3& p, const Vec3& m, const Region& q, double tol,
+                                    int64_t& evaluations, bool cut_by_tangent_plane) {
+  const ParamBox& b = q.box;
+  std::vector<std::pair<double, double>> parts =
+      positive_phi_intervals(facing_sinusoid(p, q, evaluations), b.v0, b.v1);
+  // p's tangent plane along q's generators (parallel cylinders): keep the
+  // parts in front of it too; the contour then runs along the cut
+  // generators, in the plane, as along any other edge.
+  if (cut_by_tangent_plane) {
+    const FacingSinusoid front = front_sinusoid(p, m, q, evaluations);
+    std::vector<std::pair<double, double>> cut;
+    for (const auto& [lo, hi] : parts)
+      for (const auto& piece : positive_phi_intervals(front, lo, hi)) cut.push_back(piece);
+    parts.swap(cut);
   }
   double sum = 0;
   for (const auto& [lo, hi] : parts) {

@@ -11,6 +11,8 @@
 // point of the edge nearest p, so touching pairs (p next to a shared edge)
 // and self-views are as cheap as far ones.
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "solver/region.h"
 
@@ -40,9 +42,19 @@ struct FacingSinusoid {
 };
 FacingSinusoid facing_sinusoid(const Vec3& p, const Region& q, int64_t& evaluations);
 
+// The sub-intervals of [v0, v1] where g(φ) > 0 (over every period).
+std::vector<std::pair<double, double>> positive_phi_intervals(const FacingSinusoid& g, double v0, double v1);
+
+// Where q (a cylinder) lies in front of p's tangent plane when that plane
+// runs along its generators (parallel cylinders): m·(x − p) = A cos φ +
+// B sin φ + C > 0, the same at any height (taken at mid-height).
+FacingSinusoid front_sinusoid(const Vec3& p, const Vec3& m, const Region& q, int64_t& evaluations);
+
 // |m|·F(p → q) for such a q whose every point lies in front of p's tangent
-// plane: the contour integral over the φ-intervals of q that face p.
+// plane: the contour integral over the φ-intervals of q that face p. With
+// `cut_by_tangent_plane` (q's generators along that plane, which may cut
+// q), over their parts in front of the plane.
 double point_to_facing_part_contour(const Vec3& p, const Vec3& m, const Region& q, double tol,
-                                    int64_t& evaluations);
+                                    int64_t& evaluations, bool cut_by_tangent_plane = false);
 
 }  // namespace vfs

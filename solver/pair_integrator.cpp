@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/ball_clearance.h"
 #include "solver/contour_view.h"
 #include "solver/gauss_legendre.h"
 #include "solver/kernel.h"
@@ -199,17 +200,10 @@ void split_away_from(const Region& r, const Region& other, Region& c1, Region& c
   split_away(r, other, distance_lower_bound, c1, c2);
 }
 
-// Which of its two silhouette generators a point's facing part of a
-// cylinder or cone patch ends at (the rest end at the box's φ edges), as in
-// point_to_facing_part_contour: g(φ) = A cos φ + B sin φ + C > 0 where the
-// patch faces p. Where a silhouette generator crosses a box edge inside an
-// outer cell, or the patch turns wholly towards or away, the outer integrand
-// has a kink (F ~ x₊² across it: the inner cosine vanishes linearly at the
-// silhouette), and two Gauss orders can agree falsely. The interval is the
-// one point_to_facing_part_contour integrates over (contour_view.h).
-int facing_part_layout(const Vec3& p, const Region& q, int64_t& evaluations) {
-  const ParamBox& b = q.box;
-  const auto [A, B, C] = facing_sinusoid(p, q, evaluations);
+// Where a sinusoid's roots fall against the box's φ edges: positive all
+// over, nowhere, or which of the two roots lie inside.
+int sinusoid_layout(const FacingSinusoid& g, const ParamBox& b) {
+  const auto [A, B, C] = g;
   const double rho = std::hypot(A, B);
   if (rho <= 1e-15 * std::abs(C) || C >= rho || -C >= rho) return C > 0 ? 1 : 2;
   const double psi = std::atan2(B, A), alpha = std::acos(std::clamp(-C / rho, -1.0, 1.0));
@@ -222,9 +216,39 @@ int facing_part_layout(const Vec3& p, const Region& q, int64_t& evaluations) {
   return 4 + (inside(psi - alpha) ? 8 : 0) + (inside(psi + alpha) ? 16 : 0);
 }
 
+// Which of its two silhouette generators a point's facing part of a
+// cylinder or cone patch ends at (the rest end at the box's φ edges), as in
+// point_to_facing_part_contour: g(φ) = A cos φ + B sin φ + C > 0 where the
+// patch faces p. Where a silhouette generator crosses a box edge inside an
+// outer cell, or the patch turns wholly towards or away, the outer integrand
+// has a kink (F ~ x₊² across it: the inner cosine vanishes linearly at the
+// silhouette), and two Gauss orders can agree falsely. The interval is the
+// one point_to_facing_part_contour integrates over (contour_view.h). With
+// `cut`, the same for the cut generators of p's tangent plane.
+int facing_part_layout(const Vec3& p, const Vec3& m, const Region& q, bool cut, int64_t& evaluations) {
+  const int facing = sinusoid_layout(facing_sinusoid(p, q, evaluations), q.box);
+  if (!cut) return facing;
+  return facing + 32 * sinusoid_layout(front_sinusoid(p, m, q, evaluations), q.box);
+}
+
+// Whether `inner` is the outside of a cylinder and `outer` a parallel
+// cylinder beside it (touching allowed): every outer point's tangent plane
+// then runs along the inner generators and cuts the inner part it faces
+// along one of them.
+bool cut_along_generators(const Region& outer, const Region& inner) {
+  if (!facing_part_is_phi_interval(inner) || outer.planar) return false;
+  const ConvexBody body = inner.shape->enclosing_body();
+  const ConvexBody own = outer.shape->enclosing_body();
+  if (body.slope != 0 || own.kind != ConvexBody::Kind::cone || own.slope != 0 ||
+      own.axis.cross(body.axis).norm() > 1e-12)
+    return false;
+  const Vec3 d = own.center - body.center;
+  return (d - d.dot(body.axis) * body.axis).norm() >= (own.radius + body.radius) * (1 - 1e-12);
+}
+
 // What the contour inner integral covers: all of the inner region, all of it
 // with the outer cell part of it (self-view), or its part facing each point.
-enum class Inner { whole, self, facing_part, whole_sphere, clipped_sphere, sphere_piece };
+enum class Inner { whole, self, facing_part, cut_facing_part, whole_sphere, clipped_sphere, sphere_piece };
 
 double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, int64_t& evals,
                         Unresolved* parts) {
@@ -259,9 +283,11 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
     const Vec3 m(pts.nx[k], pts.ny[k], pts.nz[k]);
     const Vec3 p(pts.x[k], pts.y[k], pts.z[k]);
     switch (kind) {
-      case Inner::facing_part: {
-        terms[k] = point_to_facing_part_contour(p, m, inner, per_area * m.norm(), evals);
-        const int layout = facing_part_layout(p, inner, evals);
+      case Inner::facing_part:
+      case Inner::cut_facing_part: {
+        const bool cut = kind == Inner::cut_facing_part;
+        terms[k] = point_to_facing_part_contour(p, m, inner, per_area * m.norm(), evals, cut);
+        const int layout = facing_part_layout(p, m, inner, cut, evals);
         if (first_layout < 0) first_layout = layout;
         layouts_differ = layouts_differ || layout != first_layout;
         break;
@@ -451,22 +477,28 @@ struct Recursion {
   double run_contour(const Region& outer, const Region& inner, Inner kind, double budget, int depth) {
     const bool self = kind == Inner::self;
     const bool may_split = depth < limits.max_exact_depth && !out_of_evaluations();
-    // A piece of a sphere nearly touching a planar outer side (a sphere 1e-3
-    // above a plate): near the foot f (the plane's point nearest the sphere)
-    // the outer integrand changes within a few gaps g of f, where a larger
-    // cell's Gauss nodes never fall, so two orders agree falsely (gap 1e-3,
-    // tol 1e-6: 6.6e-7 off, estimate 1.4e-7). Cells within 4 g of f are
-    // split, nearer half last, until they are 4 g small; beyond a few gaps
-    // the integrand varies on the distance to f, as around a touching
-    // contact, which the nested estimates see.
-    if (kind == Inner::sphere_piece && outer.planar && may_split) {
-      const ConvexBody ball = inner.shape->enclosing_body();
-      const Vec3 nrm = outer.cone.axis.normalized();
-      const double s = nrm.dot(ball.center - outer.anchor);
-      const double g = std::abs(s) - ball.radius;
-      const Vec3 foot = ball.center - s * nrm;
+    // A piece of a sphere nearly touching the outer side (a sphere 1e-3
+    // above a plate, or beside another sphere): near the foot f (the outer
+    // surface's point nearest the sphere) the outer integrand changes within
+    // a few gaps g of f, where a larger cell's Gauss nodes never fall, so two
+    // orders agree falsely (plate at gap 1e-3, tol 1e-6: 6.6e-7 off,
+    // estimate 1.4e-7). Cells within 4 g of f are split, nearer half last,
+    // until they are 4 g small; beyond a few gaps the integrand varies on
+    // the distance to f, as around a touching contact, which the nested
+    // estimates see.
+    // A cell that holds the contact point of a touching sphere (the outer
+    // integrand has a cone point there, F − F₀ ~ |x − x₀|) converges
+    // algebraically, and two orders agreed falsely on it (touching spheres
+    // whose contact is a corner of four patches: rows 6.5e-7 off, estimates
+    // 5.6e-7): it is widened as for a kink.
+    bool at_contact = false;
+    if (kind == Inner::sphere_piece) {
+      const BallClearance clear = ball_clearance(outer, inner.shape->enclosing_body());
+      const double g = clear.gap;
+      const Vec3 foot = clear.foot;
       const Vec3 off = (outer.aabb.lo - foot).cwiseMax(foot - outer.aabb.hi).cwiseMax(0.0);
-      if (g > 0 && std::max(outer.len_u, outer.len_v) > 4 * g && off.norm() < 4 * g) {
+      at_contact = clear.known && g <= 0 && off.norm() <= 1e-12 * (1 + foot.norm());
+      if (may_split && clear.known && g > 0 && std::max(outer.len_u, outer.len_v) > 4 * g && off.norm() < 4 * g) {
         Region c1, c2;
         split_region(outer, c1, c2);
         const auto to_foot = [&](const Region& c) {
@@ -477,6 +509,10 @@ struct Recursion {
         return spent + run_contour(c2, inner, kind, std::max(budget - spent, 0.5 * budget), depth + 1);
       }
     }
+    // The same along the contact line of parallel cylinders (F − F₀ ~ the
+    // distance to it; rows 9.8e-7 off with estimates 2.3e-7): cells whose
+    // bounds reach the other cylinder.
+    if (kind == Inner::cut_facing_part) at_contact = distance_lower_bound(outer, inner) <= 0;
     int n = kStartContourOrder;
     bool beyond_rule = false;  // the rule's order is above the cap
     if (!self) {
@@ -502,7 +538,7 @@ struct Recursion {
     // off (coaxial cylinders at × 2, 1e-6). Two orders can agree by
     // accident, three hardly: the next order too, and the larger of the
     // two differences.
-    if (kinked && kind == Inner::facing_part) {
+    if (kinked && (kind == Inner::facing_part || kind == Inner::cut_facing_part)) {
       const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations);
       diff = std::max(diff, std::abs(higher - hi));
       e.value = higher;
@@ -517,7 +553,7 @@ struct Recursion {
     // close to 1, where two orders' difference underestimates the error by
     // about 1/(1 − ρ⁻⁴): orders 16 and 18 1.8e-9 apart on cells whose sum
     // was 1.3e-7 off. Widen it as for a kink across the cell (DESIGN.md §1).
-    const double safety = kinked ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
+    const double safety = kinked || at_contact ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
     e.error = safety * diff + kContourInnerShare * budget;
     if (e.error <= budget || !may_split) {
       e.hard = e.error > budget;
@@ -612,6 +648,10 @@ struct Recursion {
           return void(run_contour(a, b, Inner::sphere_piece, budget, 0));
         if (is_sphere_piece_outside(a) && outside_ball(b, a))
           return void(run_contour(b, a, Inner::sphere_piece, budget, 0));
+        // The outside of a cylinder beside a parallel one: each point's
+        // view is cut along generators, exact too.
+        if (cut_along_generators(a, b)) return void(run_contour(a, b, Inner::cut_facing_part, budget, 0));
+        if (cut_along_generators(b, a)) return void(run_contour(b, a, Inner::cut_facing_part, budget, 0));
       }
     }
     // Near or partly back-facing planar pairs with a polygon side: its inner

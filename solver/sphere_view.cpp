@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/ball_clearance.h"
+
 namespace vfs {
 
 bool is_whole_sphere_outside(const Region& q) {
@@ -48,13 +50,13 @@ bool outside_ball(const Region& r, const Region& q) {
   if ((r.center - body.center).norm() - r.radius > R) return true;
   const Vec3 gap = (r.aabb.lo - body.center).cwiseMax(body.center - r.aabb.hi).cwiseMax(0.0);
   if (gap.norm() > R) return true;
-  // Touching allowed: a planar region whose plane does not cut the open
-  // ball (a sphere resting on a plate; the one touching point, where the
-  // views return 0, is a set of measure zero). Two touching spheres are not
-  // taken here (not measured).
-  if (!r.planar) return false;
-  const Vec3 n = r.cone.axis.normalized();
-  return std::abs(n.dot(body.center - r.anchor)) >= body.radius * (1 - 1e-12);
+  // Touching allowed, from the carrier surfaces' geometry: a plane that
+  // does not cut the open ball (a sphere resting on a plate), another
+  // sphere, cylinder or cone that stays outside it (two spheres, a sphere
+  // against a wall); the touching point, where the views return 0, is a set
+  // of measure zero.
+  const BallClearance clear = ball_clearance(r, body);
+  return clear.known && clear.gap >= -1e-12 * body.radius;
 }
 
 }  // namespace vfs

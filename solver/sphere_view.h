@@ -30,8 +30,8 @@ double point_to_clipped_sphere(const Vec3& p, const Vec3& m, const Region& q,
                                SphereInView* in_view = nullptr);
 
 // Whether every point of `r` lies outside the open ball of the sphere `q`
-// (certain: by r's bounding box and ball; touching allowed for a planar r
-// whose plane does not cut the open ball).
+// (certain: by r's bounding box and ball, or by the distance from r's plane,
+// sphere, cylinder or cone to the ball, touching allowed).
 bool outside_ball(const Region& r, const Region& q);
 
 }  // namespace vfs
