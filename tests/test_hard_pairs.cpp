@@ -7,12 +7,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "io/scene.h"
 #include "solver/compute.h"
 #include "tests/hard_pair_references.h"
+#include "tests/parallel_cylinder_reference.h"
 #include "tests/result_checks.h"
+#include "tests/sphere_pair_reference.h"
 
 namespace vfs {
 namespace {
@@ -302,6 +306,87 @@ TEST(HardPairsAt1e6, SphereTouchingADiskWithFinerGrids) { expect_sphere_over_dis
 TEST(HardPairsAt1e6, SphereAtGap1e3OverADiskWithPatchGrids) {
   expect_sphere_over_disk_grids(3, 5, 2, 3, 1e-3, 1e-6);
 }
+
+// Two spheres touching or nearly touching (radii 1 and r2, centres D apart
+// along x), each with a [nu, nv] grid. `pole`: both axes along x, so the
+// contact is at a pole and each θ band of one sphere sends the same share
+// to the other; else axes along z, the contact on the equator at φ = 0
+// (ref x), a corner of four patches of a [2, 4] grid, whose union is the
+// hemisphere facing the other sphere. References: the band → sphere
+// integral in direction space (tests/sphere_pair_reference.h).
+void expect_two_spheres(LD r2, LD D, bool pole, int nu, int nv, double tol) {
+  const std::string axes = pole ? "axis: [1, 0, 0], ref: [0, 1, 0]" : "axis: [0, 0, 1], ref: [1, 0, 0]";
+  const std::string grid = "[" + std::to_string(nu) + ", " + std::to_string(nv) + "]";
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: a, type: sphere, center: [0, 0, 0], radius: 1, )" + axes + ", patches: " + grid + R"(}
+  - {name: b, type: sphere, center: [)" + num(D) + ", 0, 0], radius: " + num(r2) + ", " + axes +
+                                       ", patches: " + grid + R"(}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD f = reference::sphere_to_sphere(1, r2, D);
+  expect_surface(r, 0, 1, f, tol);
+  expect_surface(r, 1, 0, f / (r2 * r2), tol);  // reciprocity: A_a/A_b = 1/r2²
+  ASSERT_TRUE(pole || (nu == 2 && nv == 4));
+  for (int s = 0; s < 2; ++s) {
+    const LD ra = s ? r2 : 1, rb = s ? 1 : r2;
+    std::map<std::pair<LD, LD>, LD> bands;  // each band's reference once
+    for (int64_t k = 0; k < r.patch_count[s]; ++k) {
+      const int i = int(k % nu), j = int(k / nu);
+      LD t0 = kPi * i / nu, t1 = kPi * (i + 1) / nu;  // from the direction to the other centre
+      if (pole && s == 1) std::swap(t0, t1), t0 = kPi - t0, t1 = kPi - t1;
+      if (!pole) {
+        const bool towards = std::cos(2 * kPi * (j + 0.5L) / nv) > 0;
+        t0 = towards == (s == 0) ? 0 : kPi / 2, t1 = t0 + kPi / 2;
+      }
+      if (!bands.count({t0, t1})) bands[{t0, t1}] = reference::band_to_sphere(ra, rb, D, t0, t1);
+      expect_patch_to_surface(r, r.first_patch[s] + k, 1 - s, bands[{t0, t1}], tol);
+    }
+  }
+}
+TEST_P(HardPairs, TwoTouchingSpheres) { expect_two_spheres(1, 2, true, 1, 1, GetParam()); }
+TEST_P(HardPairs, TouchingSpheresOneTenTheOther) { expect_two_spheres(10, 11, true, 1, 1, GetParam()); }
+TEST_P(HardPairs, TouchingSpheresContactAtPoles) { expect_two_spheres(1, 2, true, 2, 4, GetParam()); }
+TEST_P(HardPairs, SpheresAtGap1e3ContactAtPoles) { expect_two_spheres(1, 2.001L, true, 2, 4, GetParam()); }
+// At 1e-6 only: 3.5 s on one core (at 1e-8 about 20 s; docs/accuracy.md).
+TEST(HardPairsAt1e6, TouchingSpheresContactAtAPatchCorner) { expect_two_spheres(1, 2, false, 2, 4, 1e-6); }
+
+// Two parallel unit cylinders of height 2, centres D apart along x
+// (touching along a line at D = 2), ref x, each with a [2, 4] grid (or one
+// patch): each patch → the other cylinder against the reference with the
+// z integrals in closed form (tests/parallel_cylinder_reference.h). By the
+// scene's symmetry the quarters facing the other cylinder (φ from −90° to
+// 90° about the other's centre) send the same share V, the others nothing
+// (their tangent planes have the other cylinder behind them), and the
+// surface factor is V / 2.
+void expect_parallel_cylinders(LD D, bool grid, double tol) {
+  const std::string patches = grid ? "[2, 4]" : "[1, 1]";
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: c1, type: cylinder, center: [0, 0, 0], axis: [0, 0, 1], ref: [1, 0, 0], radius: 1, height: 2, patches: )" +
+                                       patches + R"(}
+  - {name: c2, type: cylinder, center: [)" + num(D) +
+                                       R"(, 0, 0], axis: [0, 0, 1], ref: [1, 0, 0], radius: 1, height: 2, patches: )" +
+                                       patches + R"(}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD V = reference::parallel_cylinder_patch(1, 1, D, 2, 0, 1, 0, kPi / 2);
+  expect_surface(r, 0, 1, V / 2, tol);
+  expect_surface(r, 1, 0, V / 2, tol);
+  if (!grid) return;
+  for (int s = 0; s < 2; ++s)
+    for (int64_t k = 0; k < r.patch_count[s]; ++k) {
+      const LD mid = 2 * kPi * (k / 2 + 0.5L) / 4;  // the quarter's middle angle
+      const bool facing = s == 0 ? std::cos(mid) > 0 : std::cos(mid) < 0;
+      expect_patch_to_surface(r, r.first_patch[s] + k, 1 - s, facing ? V : 0, tol);
+    }
+}
+// At 1e-6 only: 1-4 s on one core, 4.5 s for one patch each at 1e-8; the
+// [2, 4] grids at gap 1e-3 take 10 s at 1e-6 (docs/accuracy.md).
+TEST(HardPairsAt1e6, ParallelCylindersTouching) { expect_parallel_cylinders(2, false, 1e-6); }
+TEST(HardPairsAt1e6, ParallelCylindersTouchingWithPatchGrids) { expect_parallel_cylinders(2, true, 1e-6); }
 
 // Coaxial unit disks at gap 1e-3, one patch each.
 TEST_P(HardPairs, CoaxialDisksAtGap1e3) {
