@@ -48,6 +48,10 @@ bool outside_ball(const Region& r, const Region& q) {
   if ((r.center - body.center).norm() - r.radius > R) return true;
   const Vec3 gap = (r.aabb.lo - body.center).cwiseMax(body.center - r.aabb.hi).cwiseMax(0.0);
   if (gap.norm() > R) return true;
+  // r on a larger sphere around q's (concentric spheres, one refined): its
+  // points are at least R' − |c' − c| from c, however large its box is.
+  const ConvexBody own = r.shape->enclosing_body();
+  if (own.kind == ConvexBody::Kind::ball && own.radius - (own.center - body.center).norm() > R) return true;
   // Touching allowed: a planar region whose plane does not cut the open
   // ball (a sphere resting on a plate; the one touching point, where the
   // views return 0, is a set of measure zero). Two touching spheres are not

@@ -31,7 +31,8 @@ double point_to_clipped_sphere(const Vec3& p, const Vec3& m, const Region& q,
 
 // Whether every point of `r` lies outside the open ball of the sphere `q`
 // (certain: by r's bounding box and ball; touching allowed for a planar r
-// whose plane does not cut the open ball).
+// whose plane does not cut the open ball; or r on a sphere enclosing that
+// ball).
 bool outside_ball(const Region& r, const Region& q);
 
 }  // namespace vfs
