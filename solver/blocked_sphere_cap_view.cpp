@@ -31,7 +31,41 @@ struct Latitude {
       L += std::max(0.0, std::min(phi1, psi + w + k * kTwoPi) - std::max(phi0, psi - w + k * kTwoPi));
     return L;
   }
+  // L(θ) = α + β w(θ) on a piece where no bound changes branch (w clamped
+  // to [0, π]); the branch each bound takes at θ.
+  void branches(double theta, double& alpha, double& beta) const {
+    alpha = beta = 0;
+    const double S = std::sin(theta) * rc, Cq = kappa - std::cos(theta) * cz;
+    const double w = !(S > 0) ? (Cq <= 0 ? kPi : 0.0) : std::acos(std::clamp(Cq / S, -1.0, 1.0));
+    if (full) return void(beta = 2);
+    for (double k = std::floor((phi0 - psi - w) / kTwoPi); psi - w + k * kTwoPi < phi1; ++k) {
+      const double hi = psi + w + k * kTwoPi, lo = psi - w + k * kTwoPi;
+      if (std::min(phi1, hi) <= std::max(phi0, lo)) continue;
+      if (phi1 < hi) alpha += phi1;
+      else alpha += psi + k * kTwoPi, beta += 1;
+      if (phi0 > lo) alpha -= phi0;
+      else alpha -= psi + k * kTwoPi, beta += 1;
+    }
+  }
 };
+
+// Half the area of the cap θ' ≤ θ about the pole intersected with the cap
+// of angular radius g about a point at angle d from the pole: the integral
+// of sin θ' w(θ') over [0, θ]. Gauss–Bonnet on the lens: 2(π − γ) −
+// 2 φ1 cos θ − 2 φ2 cos g, φ1, φ2 the half-arcs seen from the two centres
+// and γ the circles' angle at a crossing, all three from one √Δ (Δ the
+// Gram determinant of the centres and a crossing): near tangency √Δ is
+// ill-conditioned, but the area depends on it only at third order.
+double half_lens(double theta, double cg, double cd) {
+  if (!(theta > 0)) return 0.0;
+  const double ct = std::cos(theta);
+  // Where the circles do not cross, s = 0 and each angle is 0 or π by the
+  // sign of its cosine: one cap inside the other, apart, or together
+  // covering the sphere all come out of the same formula.
+  const double s = std::sqrt(std::max(0.0, 1 - ct * ct - cg * cg - cd * cd + 2 * ct * cg * cd));
+  const double p1 = std::atan2(s, cg - ct * cd), p2 = std::atan2(s, ct - cg * cd), ga = std::atan2(s, cd - ct * cg);
+  return (kPi - ga) - p1 * ct - p2 * cg;
+}
 
 double gauss(const Latitude& f, double a, double b, const GaussRule& g) {
   double s = 0;
@@ -103,9 +137,20 @@ bool ball_hidden_view_on_sphere(const Vec3& p, const Vec3& m, const Region& q, c
   double area = 0;
   int pieces = 0;
   for (int k = 0; k + 1 < nb; ++k) pieces += br_[k] >= box.u0 && br_[k + 1] <= box.u1 && br_[k + 1] > br_[k];
+  const double cd = std::cos(thc), cg = std::cos(g);
   for (int k = 0; k + 1 < nb; ++k) {
     const double a = std::max(br_[k], box.u0), b = std::min(br_[k + 1], box.u1);
-    if (b > a) area += piece(f, a, b, tol_area / std::max(pieces, 1), 0, evaluations);
+    if (!(b > a)) continue;
+    // Exact where the branches agree at two inner points (they always
+    // should between breakpoints); else Gauss, adaptive.
+    double al1, be1, al2, be2;
+    f.branches(a + (b - a) / 3, al1, be1);
+    f.branches(a + 2 * (b - a) / 3, al2, be2);
+    ++evaluations;
+    if (al1 == al2 && be1 == be2)
+      area += al1 * (std::cos(a) - std::cos(b)) + be1 * (half_lens(b, cg, cd) - half_lens(a, cg, cd));
+    else
+      area += piece(f, a, b, tol_area / std::max(pieces, 1), 0, evaluations);
   }
   out = mn * area / (4 * kPi);
   return true;
