@@ -293,10 +293,14 @@ bool ball_hidden_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutli
   // ∫ (m·d) sin β dβ over the allowed β of the radial arc at φ. Each bound
   // is kept as its (sin, cos), compared by cross products, and turned into
   // an angle once, at the end: one atan2 per active bound, not per wall.
-  auto radial = [&](double phi) {
+  // `bounds`, if given, gets which wall bounds the arc above and below
+  // (−1: the rim, the axis), or −2 when the arc is empty.
+  auto radial = [&](double phi, std::pair<int, int>* bounds = nullptr) {
     const double cf = std::cos(phi), sf = std::sin(phi);
     double slo = 0.0, clo = 1.0, shi = sa, chi = ca;
     bool lo_set = false, hi_set = false;
+    int hi_k = -1, lo_k = -1;
+    if (bounds) *bounds = {-2, -2};
     for (int k = 0; k < nc; ++k) {
       // w·d(β) = A cos β + B sin β ≥ 0 on β ∈ [0, π/2).
       const double A = cut[k].A, B = cut[k].B1 * cf + cut[k].B2 * sf;
@@ -304,18 +308,19 @@ bool ball_hidden_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutli
         // β ≤ atan2(A, −B) when B < 0; tighter than hi iff A cos hi < −B sin hi.
         if (B < 0 && A * chi < -B * shi) {
           const double n = std::sqrt(A * A + B * B);
-          shi = A / n, chi = -B / n, hi_set = true;
+          shi = A / n, chi = -B / n, hi_set = true, hi_k = k;
         }
       } else {
         if (B <= 0) return 0.0;
         // β ≥ atan2(−A, B); tighter than lo iff −A cos lo > B sin lo.
         if (-A * clo > B * slo) {
           const double n = std::sqrt(A * A + B * B);
-          slo = -A / n, clo = B / n, lo_set = true;
+          slo = -A / n, clo = B / n, lo_set = true, lo_k = k;
         }
       }
     }
     if (shi * clo - chi * slo <= 0) return 0.0;  // sin(hi − lo) ≤ 0: empty
+    if (bounds) *bounds = {hi_k, lo_k};
     const double hi = hi_set ? std::atan2(shi, chi) : alpha, lo = lo_set ? std::atan2(slo, clo) : 0.0;
     const double me = m1 * cf + m2 * sf;
     return ma * 0.5 * (shi * shi - slo * slo) + me * (0.5 * (hi - lo) - 0.5 * (shi * chi - slo * clo));
@@ -338,9 +343,44 @@ bool ball_hidden_view_of_polygon(const Vec3& p, const Vec3& m, const ConvexOutli
     const double mid = 0.5 * (pa + pb);
     return self(self, pa, mid, depth + 1) + self(self, mid, pb, depth + 1);
   };
+  // Between breakpoints the same bounds hold throughout, and the piece is
+  // exact: the sector from the axis to a bounding curve over [φa, φb] has
+  // ∫ m·d dω = ½ m·∮ d × dd around it (as for a polygon, DESIGN.md §1):
+  // radial great-circle arcs β ê_φ (ê_φ = cos φ f2 − sin φ f1), a wall's
+  // minor arc γ (x_a × x_b)/|x_a × x_b|, or the rim's sa² a Δφ − sa ca (f1 Δsin
+  // φ − f2 Δcos φ). Gauss only where the bounds differ at two inner points.
+  auto dir = [&](double beta, double phi) {
+    return Vec3(std::cos(beta) * a + std::sin(beta) * (std::cos(phi) * f1 + std::sin(phi) * f2));
+  };
+  auto beta_of = [&](int k, bool upper, double phi) {
+    const double B = cut[k].B1 * std::cos(phi) + cut[k].B2 * std::sin(phi);
+    return upper ? std::atan2(cut[k].A, -B) : std::atan2(-cut[k].A, B);
+  };
+  auto sector = [&](int k, bool upper, double pa, double pb) {
+    const Vec3 ea = std::cos(pa) * f2 - std::sin(pa) * f1, eb = std::cos(pb) * f2 - std::sin(pb) * f1;
+    if (k < 0 && !upper) return 0.0;  // the axis: an empty sector
+    Vec3 arc;
+    double ba = alpha, bb = alpha;
+    if (k < 0) {
+      arc = sa * sa * (pb - pa) * a - sa * ca * ((std::sin(pb) - std::sin(pa)) * f1 - (std::cos(pb) - std::cos(pa)) * f2);
+    } else {
+      ba = beta_of(k, upper, pa), bb = beta_of(k, upper, pb);
+      const Vec3 xa = dir(ba, pa), xb = dir(bb, pb), c = xa.cross(xb);
+      const double cn = c.norm();
+      arc = cn > 0 ? Vec3(std::atan2(cn, xa.dot(xb)) / cn * c) : Vec3::Zero();
+    }
+    return 0.5 * m.dot(ba * ea + arc - bb * eb);
+  };
   double total = 0.0;
-  for (int k = 0; k + 1 < nb; ++k)
-    if (br[k + 1] > br[k]) total += piece(piece, br[k], br[k + 1], 0);
+  for (int k = 0; k + 1 < nb; ++k) {
+    const double pa = br[k], pb = br[k + 1];
+    if (!(pb > pa)) continue;
+    std::pair<int, int> s1, s2;
+    radial(pa + (pb - pa) / 3, &s1);
+    radial(pa + 2 * (pb - pa) / 3, &s2);
+    if (s1 != s2) total += piece(piece, pa, pb, 0);
+    else if (s1.first != -2) total += sector(s1.first, true, pa, pb) - sector(s1.second, false, pa, pb);
+  }
   out = total * std::numbers::inv_pi;
   return true;
 }
