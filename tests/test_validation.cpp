@@ -66,26 +66,26 @@ INSTANTIATE_TEST_SUITE_P(Shared, LooseValidationCase, ::testing::ValuesIn(scenes
 
 class TightValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(TightValidationCase, WithinToleranceAt1e8) { expect_within(GetParam(), 1e-8); }
-// Every case, the obstructed ones included (the slowest, sphere_to_cube_face,
-// about 20 s on one core: a ball shadowing the cube's face pairs).
+// Every case, the obstructed ones included (sphere_to_cube_face, a ball
+// shadowing the cube's face pairs, 2 s on one core since its exact φ-pieces).
 INSTANTIATE_TEST_SUITE_P(Shared, TightValidationCase, ::testing::ValuesIn(scenes()), case_name);
 
 // Finer patch grids (every surface's grid × 2): surface-level checks, with
 // every patch pair — rim-sharing wall/disk pairs, neighbouring wall
-// patches, each patch's self-view — inside the budget. Every case whose
-// pairs are unobstructed runs at × 2 and 1e-6; the obstructed ones (a
-// sphere shadowing a plate, concentric cylinders and spheres) take minutes
-// refined and are in `vfsolve validate --refine 2` (docs/accuracy.md).
-const std::set<std::string> kObstructed = {
-    "cases/sphere_to_cube_face.yaml",         "cases/conc_cyl_inner_to_outer.yaml",
-    "cases/conc_cyl_outer_to_outer.yaml",     "cases/conc_spheres_inner_to_outer.yaml",
-    "cases/conc_spheres_outer_to_inner.yaml", "cases/conc_spheres_outer_to_outer.yaml"};
-// × 2 at 1e-8 for all of them (0.001–1.2 s each at load 4) except the four
-// closed-cylinder cases, one scene with different checks, 2 s each: two of
-// them run at × 2 and 1e-8 below (kClosedCylinder: the same patch pairs),
-// the other two (cyl_base_to_base, cyl_lateral_to_base) only at 1e-6.
+// patches, each patch's self-view, a refined sphere shadowing refined
+// plates, patches of concentric spheres and cylinders — inside the budget.
+// Every case at × 2 and 1e-6; at × 2 and 1e-8 all but the ones below.
+// The two concentric-cylinder cases take 60–75 s each at × 2 and 1e-8
+// (the inner cylinder's patches touching the end annuli at its rim,
+// unobstructed pairs; docs/accuracy.md), 14–17 s at 1e-6.
+const std::set<std::string> kCylinderTight = {"cases/conc_cyl_inner_to_outer.yaml",
+                                              "cases/conc_cyl_outer_to_outer.yaml"};
+// The four closed-cylinder cases are one scene with different checks, 2 s
+// each: two of them run at × 2 and 1e-8 below (kClosedCylinder: the same
+// patch pairs), the other two (cyl_base_to_base, cyl_lateral_to_base) only
+// at 1e-6.
 std::set<std::string> refined_tight_leave_out() {
-  std::set<std::string> s = kObstructed;
+  std::set<std::string> s = kCylinderTight;
   s.insert({"cases/cyl_base_to_base.yaml", "cases/cyl_lateral_to_base.yaml", "cases/cyl_base_to_lateral.yaml",
             "cases/cyl_lateral_to_lateral.yaml"});
   return s;
@@ -96,12 +96,21 @@ const std::vector<std::string> kClosedCylinder = {"cases/cyl_base_to_lateral.yam
 
 class RefinedValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedValidationCase, GridTimes2At1e6) { expect_within(GetParam(), 1e-6, 2); }
-INSTANTIATE_TEST_SUITE_P(Shared, RefinedValidationCase, ::testing::ValuesIn(scenes(kObstructed)), case_name);
+INSTANTIATE_TEST_SUITE_P(Shared, RefinedValidationCase, ::testing::ValuesIn(scenes()), case_name);
 
 class RefinedTightValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedTightValidationCase, GridTimes2At1e8) { expect_within(GetParam(), 1e-8, 2); }
 INSTANTIATE_TEST_SUITE_P(Shared, RefinedTightValidationCase,
                          ::testing::ValuesIn(scenes(refined_tight_leave_out())), case_name);
+
+// Concentric spheres split into 3 × 3 patches each: every pair off the
+// whole-surface paths (1–2 s each).
+const std::vector<std::string> kConcentricSpheres = {"cases/conc_spheres_inner_to_outer.yaml",
+                                                     "cases/conc_spheres_outer_to_inner.yaml",
+                                                     "cases/conc_spheres_outer_to_outer.yaml"};
+class RefinedSpheresCase : public ::testing::TestWithParam<std::string> {};
+TEST_P(RefinedSpheresCase, GridTimes3At1e6) { expect_within(GetParam(), 1e-6, 3); }
+INSTANTIATE_TEST_SUITE_P(Shared, RefinedSpheresCase, ::testing::ValuesIn(kConcentricSpheres), case_name);
 
 class RefinedCylinderCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedCylinderCase, GridTimes2At1e8) { expect_within(GetParam(), 1e-8, 2); }
