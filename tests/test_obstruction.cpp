@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <tuple>
 #include <utility>
 
@@ -225,6 +226,118 @@ TEST(BlockedView, BallHiddenPartsOfATilingAddUpToTheWholeSphere) {
   t.normal = Vec3(0, 0, -1);
   double v = -1;
   EXPECT_FALSE(ball_hidden_view_of_polygon(p, m, t, Vec3(0, 0, 2.5), 0.4, v));
+}
+
+// Brute force in direction space, written apart from the formula: polar
+// coordinates (β, φ) about the ball's cone axis, on each radial line the
+// directions that reach the target (ray–plane hit inside the polygon, in
+// front of p's tangent plane) found by sampling and bisection, ∫ (m·d) sin β
+// dβ over them in closed form, and φ by adaptive Gauss.
+long double ball_view_brute(const Vec3& p, const Vec3& m, const ConvexOutline& t, const Vec3& c, double R) {
+  const Vec3 a = (c - p).normalized(), f1 = a.unitOrthogonal(), f2 = a.cross(f1);
+  const double alpha = std::asin(R / (c - p).norm());
+  auto reaches = [&](const Vec3& d) {
+    if (m.dot(d) <= 0) return false;
+    const double den = t.normal.dot(d);
+    if (!(den < 0)) return false;  // the front faces −d
+    const Vec3 x = p + d * (t.normal.dot(t.v[0] - p) / den);
+    for (size_t k = 0; k < t.v.size(); ++k) {
+      const Vec3& u = t.v[k];
+      const Vec3& w = t.v[(k + 1) % t.v.size()];
+      if ((w - u).cross(x - u).dot(t.normal) < 0) return false;  // counter-clockwise about the normal
+    }
+    return true;
+  };
+  const int ns = 128;
+  auto radial = [&](double phi) {
+    const Vec3 e = std::cos(phi) * f1 + std::sin(phi) * f2;
+    auto d_at = [&](double b) { return Vec3(std::cos(b) * a + std::sin(b) * e); };
+    const long double ma = m.dot(a), me = m.dot(e);
+    auto prim = [&](long double b) {  // ∫_0^b (ma cos β + me sin β) sin β dβ
+      return ma * std::sin(b) * std::sin(b) / 2 + me * (b / 2 - std::sin(2 * b) / 4);
+    };
+    long double line = 0;
+    double prev = 0, start = 0;
+    bool in = reaches(d_at(0));
+    for (int k = 1; k <= ns; ++k) {
+      const double b = alpha * k / ns;
+      const bool now = reaches(d_at(b));
+      if (now != in) {
+        double lo = prev, hi = b;
+        for (int it = 0; it < 60; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (reaches(d_at(mid)) == in ? lo : hi) = mid;
+        }
+        if (in) line += prim(lo) - prim(start);
+        else start = lo;
+        in = now;
+      }
+      prev = b;
+    }
+    if (in) line += prim(alpha) - prim(start);
+    return line;
+  };
+  // φ adaptively: 3- against 5-point Gauss, halved until they agree (the
+  // radial integral has kinks where a wall meets the rim or at corners).
+  auto gauss = [&](double lo, double hi, int n) {
+    static const double x3[3] = {-0.774596669241483, 0, 0.774596669241483}, w3[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+    static const double x5[5] = {-0.906179845938664, -0.538469310105683, 0, 0.538469310105683, 0.906179845938664};
+    static const double w5[5] = {0.236926885056189, 0.478628670499366, 0.568888888888889, 0.478628670499366,
+                                 0.236926885056189};
+    long double sum = 0;
+    for (int i = 0; i < n; ++i)
+      sum += (n == 3 ? w3[i] : w5[i]) * radial(0.5 * (lo + hi) + 0.5 * (hi - lo) * (n == 3 ? x3[i] : x5[i]));
+    return sum * 0.5L * (hi - lo);
+  };
+  auto adapt = [&](auto&& self, double lo, double hi, int depth) -> long double {
+    const long double c = gauss(lo, hi, 3), f = gauss(lo, hi, 5);
+    if (std::abs(double(f - c)) < 1e-14 || depth > 40) return f;
+    const double mid = 0.5 * (lo + hi);
+    return self(self, lo, mid, depth + 1) + self(self, mid, hi, depth + 1);
+  };
+  long double total = 0;
+  for (int k = 0; k < 256; ++k) total += adapt(adapt, 2 * std::numbers::pi * k / 256, 2 * std::numbers::pi * (k + 1) / 256, 0);
+  return total / std::numbers::pi;
+}
+
+TEST(BlockedView, BallHiddenViewMatchesDirectionSpaceBruteForce) {
+  // The cone crossing one or two walls, a corner inside it, the tangent
+  // plane cutting it, a target wholly inside the cone; the axis always
+  // meets the target (else a radial line may cross P in a chord too short
+  // for the sampling: the tiling test above covers that).
+  const Vec3 p(0, 0, 0);
+  struct Case {
+    Vec3 m, c;
+    double R, x0, x1, y0, y1;
+  };
+  for (const Case& k : {Case{Vec3(0.1, 0.2, 1.0), Vec3(0.2, -0.1, 1.0), 0.4, -3, 0.5, -3, -0.1},
+                        Case{Vec3(0.1, 0.2, 1.0), Vec3(0.2, -0.1, 1.0), 0.4, 0.1, 3, -0.25, 3},
+                        Case{Vec3(0.9, 0.0, 0.3), Vec3(0.6, 0.1, 0.9), 0.5, -1, 2, -1, 1},
+                        Case{Vec3(0.0, 0.0, 1.0), Vec3(0.0, 0.0, 1.2), 0.6, -0.2, 0.3, -0.1, 0.25},
+                        Case{Vec3(-0.3, 0.5, 0.2), Vec3(-0.5, 0.7, 1.4), 0.3, -1.2, -0.4, 0.2, 3}}) {
+    ConvexOutline t;
+    t.v = {Vec3(k.x0, k.y0, 2), Vec3(k.x0, k.y1, 2), Vec3(k.x1, k.y1, 2), Vec3(k.x1, k.y0, 2)};
+    t.normal = Vec3(0, 0, -1);
+    const Vec3 m = k.m.normalized();
+    double v = -1;
+    ASSERT_TRUE(ball_hidden_view_of_polygon(p, m, t, k.c, k.R, v));
+    const double ref = double(ball_view_brute(p, m, t, k.c, k.R));
+    EXPECT_GT(ref, 1e-3);
+    EXPECT_NEAR(v, ref, 5e-9) << k.c.transpose();  // the brute force's own accuracy (≈ 2e-9)
+  }
+  // A target wholly inside the cone is hidden whole: the point-to-polygon
+  // formula (DESIGN.md §1), written out here.
+  ConvexOutline t;
+  t.v = {Vec3(-0.2, -0.1, 2), Vec3(-0.2, 0.25, 2), Vec3(0.3, 0.25, 2), Vec3(0.3, -0.1, 2)};
+  t.normal = Vec3(0, 0, -1);
+  long double whole = 0;
+  for (size_t k = 0; k < 4; ++k) {
+    const Vec3 x = t.v[k] - p, y = t.v[(k + 1) % 4] - p, c = x.cross(y);
+    whole += std::atan2(c.norm(), x.dot(y)) * c.z() / c.norm();
+  }
+  double v = -1;
+  ASSERT_TRUE(ball_hidden_view_of_polygon(p, Vec3(0, 0, 1), t, Vec3(0, 0, 1.2), 0.6, v));
+  EXPECT_NEAR(v, double(std::abs(whole) / (2 * std::numbers::pi)), 1e-15);
 }
 
 // ------------------------------------------- curved: concentric surfaces
