@@ -69,6 +69,26 @@ TEST(BlockedSphereCap, PatchesTileTheWhole) {
   }
 }
 
+// Uneven tilings (latitude and meridian cuts at odd angles, so the cap's
+// circle crosses tiles' edges and corners in every way) from points all
+// over the sphere: each tile's closed-form pieces add up to (r/R)².
+TEST(BlockedSphereCap, UnevenTilesAddUpFromManyPoints) {
+  const double th_cuts[] = {0, 0.37, 0.9, 1.6, 2.05, 2.71, kPi};
+  const double ph_cuts[] = {0, 0.5, 1.9, 2.2, 3.6, 5.1, 2 * kPi};
+  for (int i = 0; i < 40; ++i) {
+    Vec3 p, m;
+    point(0.02 + 3.1 * ((i * 7) % 40) / 40.0, 0.3 + 6.2 * ((i * 13) % 40) / 40.0, p, m);
+    double sum = 0;
+    for (int a = 0; a + 1 < 7; ++a)
+      for (int b = 0; b + 1 < 7; ++b) {
+        bool ok = false;
+        sum += hidden({th_cuts[a], th_cuts[a + 1], ph_cuts[b], ph_cuts[b + 1]}, p, m, &ok);
+        ASSERT_TRUE(ok);
+      }
+    EXPECT_NEAR(sum, (kr / kR) * (kr / kR), 1e-13) << i;
+  }
+}
+
 // Brute force over one patch: θ-lines (midpoint rule, many), the hidden φ-run
 // of each line found by sampling and bisecting the segment–ball test.
 double brute(const ParamBox& box, const Vec3& p, const Vec3& m) {
