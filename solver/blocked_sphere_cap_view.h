@@ -8,9 +8,10 @@
 // the kernel is constant, cos θ_p cos θ_x / (π s²) = 1 / (4π R²), so the
 // hidden view is |m| Ω(cap ∩ box) / (4π), Ω the solid angle of the target's
 // (θ, φ) box inside the cap: ∫ sin θ L(θ) dθ with L the φ-measure of each
-// latitude inside the cap (closed form), by Gauss between the θ where a
-// latitude touches the cap or the cap's circle crosses a box meridian,
-// through s(t) = 3t² − 2t³ (L has √ ends at a tangency). No ray.
+// latitude inside the cap, in closed form between the θ where a latitude
+// touches the cap or the cap's circle crosses a box meridian (there L is
+// α + β w(θ), and ∫ sin θ w is half a lens of two caps); Gauss through
+// s(t) = 3t² − 2t³ only if a piece's branches differ inside. No ray.
 #include <cstdint>
 
 #include "solver/region.h"
