@@ -50,6 +50,10 @@ bool outside_ball(const Region& r, const Region& q) {
   if ((r.center - body.center).norm() - r.radius > R) return true;
   const Vec3 gap = (r.aabb.lo - body.center).cwiseMax(body.center - r.aabb.hi).cwiseMax(0.0);
   if (gap.norm() > R) return true;
+  // r on a larger sphere around q's (concentric spheres, one refined): its
+  // points are at least R' − |c' − c| from c, however large its box is.
+  const ConvexBody own = r.shape->enclosing_body();
+  if (own.kind == ConvexBody::Kind::ball && own.radius - (own.center - body.center).norm() > R) return true;
   // Touching allowed, from the carrier surfaces' geometry: a plane that
   // does not cut the open ball (a sphere resting on a plate), another
   // sphere, cylinder or cone that stays outside it (two spheres, a sphere
