@@ -134,7 +134,7 @@ int cube(int n, double tol, int threads) {
     const int i = int((int64_t(k) * N) / rows);
     for (int j = 0; j < N; ++j) {
       if (r.patch_surface[i] == r.patch_surface[j]) continue;
-      const double e = std::abs(r.view_factors(i, j) - exact_cube_factor(r, i, j, h));
+      const double e = std::abs(r.F(i, j) - exact_cube_factor(r, i, j, h));
 #pragma omp critical
       if (e > worst) worst = e, wi = i, wj = j;
     }
@@ -178,8 +178,14 @@ surfaces:
   print_common("inside of a closed cylinder r 1, h 2 (lateral 64 x 128, disks 16 x 128 each)", r,
                wall, cpu, write_s, threads);
   double worst = 0;
-  for (int64_t i = 0; i < r.view_factors.rows(); ++i)
-    worst = std::max(worst, std::abs(1.0 - r.view_factors.row(i).sum()));
+  const int64_t N = int64_t(r.patch_area.size());
+  std::vector<double> row(static_cast<size_t>(N));
+  for (int64_t i = 0; i < N; ++i) {
+    r.rows(i, i + 1, row.data());
+    double sum = 0.0;
+    for (double f : row) sum += f;
+    worst = std::max(worst, std::abs(1.0 - sum));
+  }
   fmt::print("  raw (unenforced) max |1 - row sum| {:.3g}; pairs flagged hard {}\n", worst, r.pairs_hard);
   // Coaxial parallel disks (Howell C-41): R = r/h for both, X = 1 + (1 + R²)/R²,
   // F = (X − √(X² − 4))/2.

@@ -1,8 +1,9 @@
 #pragma once
 // A dense result shaped like the closed cube with n × n patches per face
 // (6 surfaces, N = 6n²), filled with reproducible pseudo-random numbers, for
-// timing the HDF5 write without the computation. Like a large dense run, the
-// error estimates come row by row (RowSource) from a float32 upper triangle.
+// timing the HDF5 write without the computation. Like a large dense run, F
+// is packed (S, d, A) and the error estimates come in blocks of rows
+// (RowSource) from a float32 upper triangle.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -36,9 +37,13 @@ inline vfs::ViewFactorResult synthetic_cube_result(int n) {
       r.patch_normal(i, k) = k == 2 ? 1.0 : 0.0;
     }
   }
-  r.view_factors.resize(N, N);
-  double* f = r.view_factors.data();
-  for (int64_t k = 0; k < N * N; ++k) f[k] = u(rng) * 2.0 / double(N);
+  // As compute_view_factors leaves a large dense run: S packed, a closure
+  // scaling d, F formed from them as the writer asks for rows.
+  std::shared_ptr<double[]> s(new double[size_t(vfs::packed_size(N))]);
+  for (int64_t k = 0; k < vfs::packed_size(N); ++k) s[k] = u(rng) * 2.0 / double(N) * r.patch_area[0];
+  std::vector<double> d(static_cast<size_t>(N));
+  for (double& x : d) x = 1.0 + 1e-9 * u(rng);
+  r.view_factors_packed = vfs::PackedViewFactors(N, s, d, r.patch_area);
   r.surface_view_factors = vfs::RowMatrix::Constant(6, 6, 0.2);
   r.ambient_view_factors.assign(N, 0.0);
   r.surface_ambient_view_factors.assign(6, 0.0);
@@ -46,9 +51,9 @@ inline vfs::ViewFactorResult synthetic_cube_result(int n) {
   for (float& e : *upper) e = float(u(rng) * 1e-9);
   r.error_rows.rows = r.error_rows.cols = N;
   const std::vector<double> area = r.patch_area;
-  r.error_rows.fill = [upper, area, N](int64_t i, double* out) {
-    const auto at = [&](int64_t a, int64_t b) { return (*upper)[a * N - a * (a - 1) / 2 + (b - a)]; };
-    for (int64_t j = 0; j < N; ++j) out[j] = double(j >= i ? at(i, j) : at(j, i)) / area[i];
+  r.error_rows.fill = [upper, area, N](int64_t i0, int64_t i1, double* out) {
+    vfs::expand_packed_rows(N, i0, i1, out,
+                            [&](int64_t i, int64_t, int64_t k) { return double((*upper)[k]) / area[i]; });
   };
   r.tolerance = 1e-6;
   r.enforce = "closure";

@@ -1,6 +1,7 @@
 #include "io/non_finite.h"
 
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -38,6 +39,32 @@ std::string in_matrix(const char* name, const RowMatrix& m, Label label) {
   return "";
 }
 
+// Packed F: one pass over the triangle for F_ij and F_ji together; only
+// when something is not finite are rows formed to name the first one in
+// row-major order, as for a matrix.
+template <class Label>
+std::string in_packed(const char* name, const PackedViewFactors& F, Label label) {
+  const int64_t n = F.size();
+  bool finite = true;
+#pragma omp parallel for schedule(dynamic, 64) reduction(&& : finite)
+  for (int64_t i = 0; i < n; ++i) {
+    const double* row = F.upper() + packed_base(n, i);
+    bool ok = true;
+    for (int64_t j = i; j < n; ++j)
+      ok &= std::isfinite(F.from_exchange(i, j, row[j])) & std::isfinite(F.from_exchange(j, i, row[j]));
+    finite = finite && ok;
+  }
+  if (finite) return "";
+  std::vector<double> row(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) {
+    F.rows(i, i + 1, row.data());
+    for (int64_t j = 0; j < n; ++j)
+      if (!std::isfinite(row[size_t(j)]))
+        return fmt::format("{}[{}, {}] ({}) is {}", name, i, j, label(i, j), row[size_t(j)]);
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string first_non_finite(const ViewFactorResult& r) {
@@ -56,6 +83,7 @@ std::string first_non_finite(const ViewFactorResult& r) {
   if (!(w = in_matrix("/patches/centroid", r.patch_centroid, patch_row)).empty()) return w;
   if (!(w = in_matrix("/patches/normal", r.patch_normal, patch_row)).empty()) return w;
   if (!(w = in_matrix("/view_factors", r.view_factors, pair)).empty()) return w;
+  if (!(w = in_packed("/view_factors", r.view_factors_packed, pair)).empty()) return w;
   if (!(w = in_matrix("/surface_view_factors", r.surface_view_factors, surface_pair)).empty()) return w;
   if (!(w = in_matrix("/error_estimates", r.error_estimates, pair)).empty()) return w;
   if (!(w = in_vector("/ambient_view_factors", r.ambient_view_factors, patch)).empty()) return w;

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <thread>
+#include <type_traits>
 
 namespace vfs {
 namespace {
@@ -141,20 +142,37 @@ float as_hdf5_float(double x) {
   return float(x);
 }
 
-RawBytes float32_bytes_of_rows(uint64_t cols, const std::function<void(int64_t, double*)>& fill_row) {
-  const uint64_t row_bytes = cols * sizeof(float);
-  return [&fill_row, cols, row_bytes](uint64_t first, size_t n, char* out) {
-    std::vector<double> row(cols);
-    for (uint64_t pos = first, end = first + n; pos < end;) {
-      const uint64_t i = pos / row_bytes, col = pos % row_bytes / sizeof(float);
-      const uint64_t count = std::min<uint64_t>(cols - col, (end - pos) / sizeof(float));
-      if (count == 0) throw std::logic_error("float32 rows split inside a value");
-      fill_row(int64_t(i), row.data());
-      float* o = reinterpret_cast<float*>(out + (pos - first));
-      for (uint64_t k = 0; k < count; ++k) o[k] = as_hdf5_float(row[col + k]);
-      pos += count * sizeof(float);
+namespace {
+
+template <class T>
+RawBytes bytes_of_rows(uint64_t cols, const RowBlockFill& fill) {
+  const uint64_t row_bytes = cols * sizeof(T);
+  return [&fill, cols, row_bytes](uint64_t first, size_t n, char* out) {
+    if (n == 0) return;
+    if (first % sizeof(T) != 0 || n % sizeof(T) != 0)
+      throw std::logic_error("rows split inside a value");
+    const uint64_t i0 = first / row_bytes, i1 = (first + n + row_bytes - 1) / row_bytes;
+    // The rows of one block: a buffer each writer thread keeps from block to
+    // block (fresh memory is what costs on this kind of VM).
+    thread_local std::vector<double> rows;
+    rows.resize((i1 - i0) * cols);
+    fill(int64_t(i0), int64_t(i1), rows.data());
+    const double* from = rows.data() + (first / sizeof(T) - i0 * cols);
+    T* o = reinterpret_cast<T*>(out);
+    for (size_t k = 0; k < n / sizeof(T); ++k) {
+      if constexpr (std::is_same_v<T, float>) o[k] = as_hdf5_float(from[k]);
+      else o[k] = from[k];
     }
   };
+}
+
+}  // namespace
+
+RawBytes float64_bytes_of_rows(uint64_t cols, const RowBlockFill& fill) {
+  return bytes_of_rows<double>(cols, fill);
+}
+RawBytes float32_bytes_of_rows(uint64_t cols, const RowBlockFill& fill) {
+  return bytes_of_rows<float>(cols, fill);
 }
 
 void write_raw_datasets(const std::string& path, const std::vector<RawDataset>& sets) {

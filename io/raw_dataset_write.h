@@ -28,10 +28,15 @@ struct RawDataset {
   RawBytes bytes;
 };
 
-// The bytes of a float32 dataset with `cols` columns whose rows come as
-// doubles from `fill_row(i, out)` (kept by reference: it must outlive the
-// result). Blocks may start and end inside rows. Converts as HDF5 does.
-RawBytes float32_bytes_of_rows(uint64_t cols, const std::function<void(int64_t, double*)>& fill_row);
+// Rows i0 .. i1 − 1 of a matrix, as doubles, one after the other into out.
+using RowBlockFill = std::function<void(int64_t i0, int64_t i1, double* out)>;
+
+// The bytes of a float64 or float32 dataset with `cols` columns whose rows
+// come as doubles from `fill` (kept by reference: it must outlive the
+// result), asked for once per block of bytes (the rows it touches). Blocks
+// may start and end inside rows. float32 converts as HDF5 does.
+RawBytes float64_bytes_of_rows(uint64_t cols, const RowBlockFill& fill);
+RawBytes float32_bytes_of_rows(uint64_t cols, const RowBlockFill& fill);
 
 // double -> float32 as HDF5's conversion does it: out-of-range values
 // become infinities (a plain cast rounds some of them to FLT_MAX).

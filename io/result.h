@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "io/packed_view_factors.h"
+
 namespace vfs {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -17,10 +19,11 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int64_t>;
 
 // A dense [rows, cols] matrix too large to hold a second copy of: the writer
-// asks for it one row at a time (`fill(i, out)` writes cols values).
+// asks for it a block of rows at a time (`fill(i0, i1, out)` writes rows
+// i0 .. i1 − 1, cols values each, one after the other).
 struct RowSource {
   int64_t rows = 0, cols = 0;
-  std::function<void(int64_t i, double* out)> fill;
+  std::function<void(int64_t i0, int64_t i1, double* out)> fill;
   explicit operator bool() const { return bool(fill); }
 };
 
@@ -38,7 +41,12 @@ struct ViewFactorResult {
   RowMatrix patch_centroid;  // [N, 3]
   RowMatrix patch_normal;    // [N, 3] unit normal at the parameter centre
 
-  RowMatrix view_factors;          // [N, N] F[i, j], after enforcement
+  // [N, N] F[i, j], after enforcement: as a matrix (files read, runs of up
+  // to 64 MiB of it) or, for large dense runs, packed (never an N × N
+  // matrix; the writer forms its rows). One of the two, or neither (sparse).
+  // Read them through F(), rows() and dense_view_factors(), which take either.
+  RowMatrix view_factors;
+  PackedViewFactors view_factors_packed;
   RowMatrix surface_view_factors;  // [S, S]
   RowMatrix error_estimates;       // [N, N] estimated |error| of each F[i, j] (may be empty)
   // Large dense runs (N² doubles > 64 MiB): the error estimates row by row
@@ -84,6 +92,14 @@ struct ViewFactorResult {
   double drop_threshold = 0;
   int64_t dropped_entries = 0;
   double dropped_max = 0;
+
+  // F_ij, rows [i0, i1) of F (N values each) and the whole of F, from the
+  // dense matrix or the packed one (dense_view_factors: N² doubles).
+  double F(int64_t i, int64_t j) const {
+    return view_factors_packed ? view_factors_packed(i, j) : view_factors(i, j);
+  }
+  void rows(int64_t i0, int64_t i1, double* out) const;
+  RowMatrix dense_view_factors() const;
 };
 
 }  // namespace vfs

@@ -151,6 +151,11 @@ void validate_for_write(const std::string& path, const ViewFactorResult& r) {
     };
     csr("view_factors_sparse", r.view_factors_sparse);
     if (r.error_estimates_sparse.size() != 0) csr("error_estimates_sparse", r.error_estimates_sparse);
+  } else if (r.view_factors_packed) {
+    if (size_t(r.view_factors_packed.size()) != N)
+      fail("view_factors_packed is " + std::to_string(r.view_factors_packed.size()) + " x " +
+           std::to_string(r.view_factors_packed.size()) + ", expected N x N = " + std::to_string(N) +
+           " x " + std::to_string(N));
   } else {
     matrix("view_factors", r.view_factors, N, N, "N x N");
   }
@@ -307,11 +312,15 @@ class Writer {
                        [data](uint64_t first, size_t n, char* out) { std::memcpy(out, data + first, n); });
   }
 
-  // Raw float32 [rows, cols] from rows of doubles.
-  Handle raw_f32_rows(hid_t loc, const char* name, const std::string& full, const RowSource& src) {
+  // Raw float64 or float32 [rows, cols] from blocks of rows of doubles
+  // (`src` must outlive the write: its fill is kept by reference).
+  Handle raw_rows(hid_t loc, const char* name, const std::string& full, const RowSource& src,
+                  bool float32) {
     const hsize_t rows = hsize_t(src.rows), cols = hsize_t(src.cols);
-    return raw_dataset(loc, name, full, H5T_IEEE_F32LE, {rows, cols}, rows * cols * sizeof(float),
-                       float32_bytes_of_rows(cols, src.fill));
+    return float32 ? raw_dataset(loc, name, full, H5T_IEEE_F32LE, {rows, cols}, rows * cols * sizeof(float),
+                                 float32_bytes_of_rows(cols, src.fill))
+                   : raw_dataset(loc, name, full, H5T_IEEE_F64LE, {rows, cols},
+                                 rows * cols * sizeof(double), float64_bytes_of_rows(cols, src.fill));
   }
 
   // A dense [rows, cols] dataset of `file_type` filled from `src` in blocks of
@@ -336,7 +345,7 @@ class Writer {
     for (hsize_t r0 = 0; r0 < dims[0]; r0 += block) {
       const hsize_t rows = std::min(block, dims[0] - r0);
       buf.resize(rows * dims[1]);
-      for (hsize_t k = 0; k < rows; ++k) src.fill(int64_t(r0 + k), buf.data() + k * dims[1]);
+      src.fill(int64_t(r0), int64_t(r0 + rows), buf.data());
       const hsize_t start[2] = {r0, 0}, count[2] = {rows, dims[1]};
       Handle mem = make(H5Screate_simple(2, count, nullptr), H5Sclose, what);
       check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), what);
@@ -418,9 +427,20 @@ class Writer {
       f64(patches.get(), "centroid", "/patches/centroid", r.patch_centroid.data(), {N, 3});
       f64(patches.get(), "normal", "/patches/normal", r.patch_normal.data(), {N, 3});
 
-      Handle vf = r.sparse ? csr(f, "view_factors_csr", r.view_factors_sparse)
-                  : raw    ? raw_f64(f, "view_factors", "/view_factors", r.view_factors)
-                           : f64(f, "view_factors", "/view_factors", r.view_factors.data(), {N, N}, big);
+      // Packed F (large dense runs): formed a block of rows at a time.
+      packed_rows_ = {};
+      if (!r.sparse && r.view_factors_packed) {
+        packed_rows_.rows = packed_rows_.cols = int64_t(N);
+        packed_rows_.fill = [&p = r.view_factors_packed](int64_t i0, int64_t i1, double* out) {
+          p.rows(i0, i1, out);
+        };
+      }
+      Handle vf = r.sparse      ? csr(f, "view_factors_csr", r.view_factors_sparse)
+                  : packed_rows_ ? (raw ? raw_rows(f, "view_factors", "/view_factors", packed_rows_, false)
+                                        : rows_dataset(f, "view_factors", "/view_factors", H5T_IEEE_F64LE,
+                                                       packed_rows_, big))
+                  : raw ? raw_f64(f, "view_factors", "/view_factors", r.view_factors)
+                        : f64(f, "view_factors", "/view_factors", r.view_factors.data(), {N, N}, big);
       const hid_t v = vf.get();
       attr_f64(v, "tolerance", r.tolerance);
       attr_i64(v, "order", r.order);
@@ -452,7 +472,7 @@ class Writer {
       else if (r.error_rows && raw)
         // Large runs: estimates in float32 (what the solver keeps of them),
         // half the bytes of the largest dataset after the factors.
-        raw_f32_rows(f, "error_estimates", "/error_estimates", r.error_rows);
+        raw_rows(f, "error_estimates", "/error_estimates", r.error_rows, true);
       else if (r.error_rows)
         rows_dataset(f, "error_estimates", "/error_estimates", H5T_IEEE_F32LE, r.error_rows, big);
       else if (r.sparse && r.error_estimates_sparse.size() != 0)
@@ -479,6 +499,7 @@ class Writer {
   std::string tmp_;
   bool raw_ok_;
   std::vector<RawDataset> raw_;  // allocated, to be written after the close
+  RowSource packed_rows_;         // rows of a packed F, for raw_ and rows_dataset
 };
 
 // ---------------------------------------------------------------------------

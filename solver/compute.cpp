@@ -97,7 +97,7 @@ void drop_small(Store& store, const std::vector<double>& area, double threshold,
       r.dropped_max = std::max({r.dropped_max, v / area[i], v / area[j]});
       return 0.0;
     });
-  for (int64_t i = 0; i < S.rows(); ++i)  // the mirrors
+  for (int64_t i = 0; i < S.rows(); ++i)  // the mirrors (packed: none, the same storage)
     update_row(S, i, [&](int64_t j, double v) {
       return (j < i && v != 0.0 && v / area[i] < threshold && v / area[j] < threshold) ? 0.0 : v;
     });
@@ -109,22 +109,35 @@ void drop_small(Store& store, const std::vector<double>& area, double threshold,
 }
 
 // Surface factors: area-weighted over the emitting surface's patches.
-// Dense: Σ_j over each receiving surface's (contiguous) patch range, rows of
-// one emitting surface per thread, each out(k, ·) summed in row order.
-void add_surface_rows(const RowMatrix& F, const PatchLayout& layout, const std::vector<double>& area,
-                      RowMatrix& out) {
+// Dense (packed): Σ_j over each receiving surface's (contiguous) patch
+// range, rows of one emitting surface per thread, formed in blocks (one
+// buffer per thread), each out(k, ·) summed in row order.
+void add_surface_rows(const PackedViewFactors& F, const PatchLayout& layout,
+                      const std::vector<double>& area, RowMatrix& out) {
   const int S = int(out.rows());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int k = 0; k < S; ++k)
-    for (int64_t i = layout.first_patch[k]; i < layout.first_patch[k] + layout.patch_count[k]; ++i) {
-      const double* row = F.data() + i * F.cols();
-      for (int t = 0; t < S; ++t) {
-        double s = 0.0;
-        for (int64_t j = layout.first_patch[t]; j < layout.first_patch[t] + layout.patch_count[t]; ++j)
-          s += row[j];
-        out(k, t) += area[i] * s;
+  const int64_t n = F.size();
+  constexpr int64_t kBlock = 32;
+#pragma omp parallel
+  {
+    std::vector<double> rows(size_t(kBlock * n));
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < S; ++k) {
+      const int64_t first = layout.first_patch[k], end = first + layout.patch_count[k];
+      for (int64_t i0 = first; i0 < end; i0 += kBlock) {
+        const int64_t i1 = std::min(end, i0 + kBlock);
+        F.rows(i0, i1, rows.data());
+        for (int64_t i = i0; i < i1; ++i) {
+          const double* row = rows.data() + (i - i0) * n;
+          for (int t = 0; t < S; ++t) {
+            double s = 0.0;
+            for (int64_t j = layout.first_patch[t]; j < layout.first_patch[t] + layout.patch_count[t]; ++j)
+              s += row[j];
+            out(k, t) += area[i] * s;
+          }
+        }
       }
     }
+  }
 }
 void add_surface_rows(const SparseRowMatrix& F, const PatchLayout& layout,
                       const std::vector<double>& area, RowMatrix& out) {
@@ -141,13 +154,18 @@ RowMatrix surface_factors(const M& F, const PatchLayout& layout, const std::vect
                           int S) {
   RowMatrix out = RowMatrix::Zero(S, S);
   std::vector<double> surface_patch_area(S, 0.0);
-  const int64_t n = F.rows();
+  const int64_t n = int64_t(area.size());
   for (int64_t i = 0; i < n; ++i) surface_patch_area[layout.patches[i].surface] += area[i];
   add_surface_rows(F, layout, area, out);
   for (int k = 0; k < S; ++k)
     if (surface_patch_area[k] > 0) out.row(k) /= surface_patch_area[k];
   return out;
 }
+
+// The view factors as finish() holds them: by value (packed) or a
+// reference to the store's matrix turned into F in place (sparse).
+template <class T> const T& unwrap(const T& x) { return x; }
+template <class T> const T& unwrap(const std::reference_wrapper<T>& x) { return x.get(); }
 
 template <class Store>
 ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
@@ -204,16 +222,31 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
     s_sums = row_sums(S);
   }
   // S → F, row sums of F in the same pass (with closure scaling: fused).
+  // Dense: S stays packed and F is S with the scaling d (all 1 without
+  // closure), formed where it is read.
   std::vector<double> f_sums;
-  if (s.enforce == Enforce::closure && enclosure) {
-    const ClosureScaling c = closure_view_factors(S, area, s_sums, f_sums);
+  const bool scale = s.enforce == Enforce::closure && enclosure;
+  ClosureScaling c;
+  auto view_factors = [&]() {
+    if constexpr (std::is_same_v<typename Store::Matrix, PackedSymmetric>) {
+      std::vector<double> d(size_t(n), 1.0);
+      if (scale) c = closure_scaling(S, area, s_sums, f_sums, d);
+      PackedViewFactors packed(n, S.upper, std::move(d), area);
+      if (!scale) f_sums = row_sums(packed);
+      return packed;
+    } else {
+      if (scale) c = closure_view_factors(S, area, s_sums, f_sums);
+      else f_sums = exchange_to_view_factors_summed(S, area);
+      return std::ref(S);
+    }
+  };
+  const auto F_held = view_factors();
+  const auto& F = unwrap(F_held);
+  if (scale) {
     rep.scaled = true;
     rep.scaling_iterations = c.iterations;
     rep.scaling_max_relative_change = c.max_relative_change;
-  } else {
-    f_sums = exchange_to_view_factors_summed(S, area);
   }
-  const auto& F = S;
   const std::vector<double> ambient = ambient_factors(f_sums);
   const Residuals fin = residuals(F, area, f_sums);
   if (fin.worst_closure_row >= 0) rep.worst_closure_patch = patch_label(scene, layout, fin.worst_closure_row);
@@ -268,15 +301,16 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
     r.view_factors_sparse = store.take_view_factors();
   } else {
     if (s.order == 0) r.error_rows = store.error_view_factors(area);
-    // Small results carry the estimates as a matrix too (callers index it);
-    // large ones only row by row, to keep the peak near one dense matrix.
-    constexpr int64_t kMaterialiseBytes = int64_t(64) << 20;
-    if (r.error_rows && int64_t(n) * n * 8 <= kMaterialiseBytes) {
+    // Small results carry F and the estimates as matrices too (callers index
+    // them); large ones only packed and row by row: no N × N matrix.
+    const bool small = int64_t(n) * n * 8 <= options.matrix_up_to_bytes;
+    if (r.error_rows && small) {
       r.error_estimates.resize(n, n);
-      for (int i = 0; i < n; ++i) r.error_rows.fill(i, r.error_estimates.row(i).data());
+      if (n > 0) r.error_rows.fill(0, n, r.error_estimates.data());
       r.error_rows = {};
     }
-    r.view_factors = store.take_view_factors();
+    if (small) r.view_factors = F.dense();
+    else r.view_factors_packed = F;
   }
   return r;
 }

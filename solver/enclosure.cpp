@@ -94,8 +94,9 @@ Eigen::VectorXd times(const M& S, const Eigen::VectorXd& d) {
 // Σ_{j≥i} S_ij x_j and S_ij x_i to every y_j, j > i. Fixed blocks of rows of
 // about equal triangle area go to threads, each with its own column
 // partials, added in block order: the same y for any thread count.
-Eigen::VectorXd times(const RowMatrix& S, const Eigen::VectorXd& x) {
-  const int64_t n = S.rows();
+// `row(r)[j]` is S_rj for j >= r (a full row or a packed one).
+template <class Row>
+Eigen::VectorXd upper_times(int64_t n, Row&& row_of, const Eigen::VectorXd& x) {
   const auto start = triangle_row_blocks(n);
   Eigen::VectorXd own(n);
   std::vector<double> part(size_t(kTriangleBlocks) * size_t(n), 0.0);
@@ -104,7 +105,7 @@ Eigen::VectorXd times(const RowMatrix& S, const Eigen::VectorXd& x) {
   for (int b = 0; b < kTriangleBlocks; ++b) {
     double* __restrict col = part.data() + size_t(b) * size_t(n);
     for (int64_t r = start[b]; r < start[b + 1]; ++r) {
-      const double* __restrict row = S.data() + r * n;
+      const double* __restrict row = row_of(r);
       const double xr = xs[r];
       double s = row[r] * xr;
 #pragma omp simd reduction(+ : s)
@@ -117,6 +118,50 @@ Eigen::VectorXd times(const RowMatrix& S, const Eigen::VectorXd& x) {
   }
   add_block_partials(part, n, own.data());
   return own;
+}
+
+Eigen::VectorXd times(const RowMatrix& S, const Eigen::VectorXd& x) {
+  return upper_times(S.rows(), [&](int64_t r) { return S.data() + r * S.cols(); }, x);
+}
+Eigen::VectorXd times(const PackedSymmetric& S, const Eigen::VectorXd& x) {
+  return upper_times(S.n, [&](int64_t r) { return S.row(r); }, x);
+}
+
+// Full-row sums of a symmetric matrix held packed, Σ_j value(i, j, S_ij),
+// the terms of each row added in increasing j as over a dense row — so the
+// sums are bit for bit those of the mirrored matrix, for any thread count.
+// Columns are cut into fixed strips, one thread each: the strip's rows get
+// their terms j < i from the packed rows j above (one run of the strip's
+// width each, j = 0, 1, ... in order), then their own packed rows. Each
+// strip reads its share of the triangle twice; no column walk.
+template <class Row, class Value>
+std::vector<double> packed_row_sums(int64_t n, Row&& row_of, Value&& value) {
+  constexpr int64_t kStrip = 256;
+  const int64_t strips = (n + kStrip - 1) / kStrip;
+  std::vector<double> acc(size_t(n), 0.0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int64_t t = 0; t < strips; ++t) {
+    const int64_t c0 = t * kStrip, c1 = std::min(n, c0 + kStrip);
+    double* a = acc.data();
+    for (int64_t r = 0; r < c1; ++r) {
+      const double* row = row_of(r);
+      for (int64_t i = std::max(c0, r + 1); i < c1; ++i) a[i] += value(i, r, row[i]);
+      if (r < c0) continue;
+      double s = a[r];
+      for (int64_t j = r; j < n; ++j) s += value(r, j, row[j]);
+      a[r] = s;
+    }
+  }
+  return acc;
+}
+
+std::vector<double> packed_sums(const PackedSymmetric& S) {
+  return packed_row_sums(S.n, [&](int64_t r) { return S.row(r); },
+                         [](int64_t, int64_t, double v) { return v; });
+}
+std::vector<double> packed_sums(const PackedViewFactors& F) {
+  return packed_row_sums(F.size(), [&](int64_t r) { return F.upper() + packed_base(F.size(), r); },
+                         [&](int64_t i, int64_t j, double v) { return F.from_exchange(i, j, v); });
 }
 
 constexpr double kClosureTarget = 1e-14;  // every |d_i (S d)_i / A_i − 1| below this
@@ -265,6 +310,64 @@ ClosureScaling closure(M& S, const std::vector<double>& area, Eigen::VectorXd S1
   return out;
 }
 
+// The largest change of any non-zero entry, max |t_i t_j − 1| (a max: the
+// same for any thread count).
+double largest_change(const PackedSymmetric& S, const Eigen::VectorXd& total) {
+  double worst = 0.0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(max : worst)
+  for (int64_t i = 0; i < S.n; ++i) {
+    const double* row = S.row(i);
+    const double ti = total[i];
+    for (int64_t j = i; j < S.n; ++j)
+      if (row[j] != 0) worst = std::max(worst, std::abs(ti * total[j] - 1.0));
+  }
+  return worst;
+}
+
+// closure() for packed S, without writing F: each round finds d (Newton,
+// or Sinkhorn–Knopp) and reads the row sums of F = diag(1/A) D S D in one
+// pass; when they close, d is the answer (F is formed from S and d where it
+// is read). Otherwise S ← D S D in place and the next round starts from
+// d = 1 (rare: one round closes the cube to 1e-14).
+ClosureScaling packed_closure(PackedSymmetric& S, const std::vector<double>& area, Eigen::VectorXd S1,
+                              std::vector<double>& f_sums, std::vector<double>& d_out) {
+  const int64_t n = S.n;
+  ClosureScaling out;
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+  Eigen::VectorXd total = ones;
+  std::vector<double> d_now(size_t(n), 1.0);  // the d of the F that S1 sums
+  bool use_newton = true, trial = false;
+  for (int round = 0; round < 8; ++round) {
+    if (worst_row(ones, S1, area) < kClosureTarget) {
+      out.converged = true;
+      break;
+    }
+    if (trial) {  // the last d did not close: apply it to S, start again
+#pragma omp parallel for schedule(dynamic, 64)
+      for (int64_t i = 0; i < n; ++i) {
+        double* row = S.row(i);
+        for (int64_t j = i; j < n; ++j) row[j] *= d_now[size_t(i)] * d_now[size_t(j)];
+      }
+      std::fill(d_now.begin(), d_now.end(), 1.0);
+    }
+    Eigen::VectorXd d;
+    if (!(use_newton && newton_step(S, area, S1, d, out.iterations))) {
+      use_newton = false;
+      d = sinkhorn_knopp(S, area, S1, out.iterations);
+    }
+    total = total.cwiseProduct(d);
+    d_now.assign(d.data(), d.data() + n);
+    f_sums = packed_sums(PackedViewFactors(n, S.upper, d_now, area));
+    out.max_relative_change = largest_change(S, total);
+    ++out.iterations;
+    trial = true;
+    for (int64_t i = 0; i < n; ++i) S1[i] = f_sums[size_t(i)] * area[size_t(i)];  // d_i (S d)_i
+  }
+  if (!trial) f_sums = packed_sums(PackedViewFactors(n, S.upper, d_now, area));
+  d_out = std::move(d_now);
+  return out;
+}
+
 template <class M>
 ClosureScaling sinkhorn(M& S, const std::vector<double>& area) {
   return closure(S, area, times(S, Eigen::VectorXd::Ones(S.rows())), nullptr);
@@ -285,20 +388,25 @@ std::vector<double> exchange_to_view_factors_summed(SparseRowMatrix& S, const st
 
 std::vector<double> row_sums(const RowMatrix& M) { return sums(M); }
 std::vector<double> row_sums(const SparseRowMatrix& M) { return sums(M); }
+std::vector<double> row_sums(const PackedSymmetric& S) { return packed_sums(S); }
+std::vector<double> row_sums(const PackedViewFactors& F) { return packed_sums(F); }
 
 Residuals residuals(const RowMatrix& F, const std::vector<double>& area) {
   return residuals(F, area, sums(F));
 }
 
-Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
-                    const std::vector<double>& f_sums) {
+namespace {
+
+// Upper triangle against its mirror, in tiles so the mirror is read from
+// cache rather than one row stride per entry. Tile rows go to threads;
+// their worst entries are merged in tile-row order with the same strict
+// comparison, so the worst pair is the one the serial scan finds.
+// `at(i, j)` is F_ij.
+template <class At>
+Residuals tiled_residuals(int64_t n, At&& at, const std::vector<double>& area,
+                          const std::vector<double>& f_sums) {
   Residuals r;
   note_closure(r, f_sums);
-  // Upper triangle against its mirror, in tiles so the mirror is read from
-  // cache rather than one row stride per entry. Tile rows go to threads;
-  // their worst entries are merged in tile-row order with the same strict
-  // comparison, so the worst pair is the one the serial scan finds.
-  const int64_t n = F.rows();
   constexpr int64_t kTile = 64;
   const int64_t tile_rows = (n + kTile - 1) / kTile;
   std::vector<Residuals> part(static_cast<size_t>(tile_rows));
@@ -308,7 +416,7 @@ Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
     for (int64_t j0 = i0; j0 < n; j0 += kTile)
       for (int64_t i = i0; i < std::min(n, i0 + kTile); ++i)
         for (int64_t j = std::max(j0, i + 1); j < std::min(n, j0 + kTile); ++j)
-          note_reciprocity(part[size_t(t)], area, i, j, F(i, j), F(j, i));
+          note_reciprocity(part[size_t(t)], area, i, j, at(i, j), at(j, i));
   }
   for (const Residuals& p : part)
     if (p.max_reciprocity > r.max_reciprocity) {
@@ -316,6 +424,18 @@ Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
       r.worst_reciprocity_row = p.worst_reciprocity_row, r.worst_reciprocity_col = p.worst_reciprocity_col;
     }
   return r;
+}
+
+}  // namespace
+
+Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
+                    const std::vector<double>& f_sums) {
+  return tiled_residuals(F.rows(), [&](int64_t i, int64_t j) { return F(i, j); }, area, f_sums);
+}
+
+Residuals residuals(const PackedViewFactors& F, const std::vector<double>& area,
+                    const std::vector<double>& f_sums) {
+  return tiled_residuals(F.size(), [&](int64_t i, int64_t j) { return F(i, j); }, area, f_sums);
 }
 
 Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area) {
@@ -363,6 +483,12 @@ ClosureScaling closure_view_factors(RowMatrix& S, const std::vector<double>& are
 ClosureScaling closure_view_factors(SparseRowMatrix& S, const std::vector<double>& area,
                                     const std::vector<double>& s_sums, std::vector<double>& f_sums) {
   return closure(S, area, Eigen::Map<const Eigen::VectorXd>(s_sums.data(), int64_t(s_sums.size())), &f_sums);
+}
+ClosureScaling closure_scaling(PackedSymmetric& S, const std::vector<double>& area,
+                               const std::vector<double>& s_sums, std::vector<double>& f_sums,
+                               std::vector<double>& d) {
+  return packed_closure(S, area, Eigen::Map<const Eigen::VectorXd>(s_sums.data(), int64_t(s_sums.size())),
+                        f_sums, d);
 }
 ClosureScaling scale_to_closure(SparseRowMatrix& S, const std::vector<double>& area) {
   return sinkhorn(S, area);

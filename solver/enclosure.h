@@ -4,7 +4,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "io/packed_view_factors.h"
 #include "io/result.h"
+#include "solver/packed_symmetric.h"
 
 namespace vfs {
 
@@ -27,6 +29,10 @@ std::vector<double> exchange_to_view_factors_summed(SparseRowMatrix& S, const st
 // Σ_j M_ij per row.
 std::vector<double> row_sums(const RowMatrix& M);
 std::vector<double> row_sums(const SparseRowMatrix& M);
+// Packed (solver/packed_symmetric.h, io/packed_view_factors.h): Σ over the
+// whole row, the terms in the same order as over the mirrored dense row.
+std::vector<double> row_sums(const PackedSymmetric& S);
+std::vector<double> row_sums(const PackedViewFactors& F);
 
 // Sparse: reciprocity is checked over the stored entries (and their mirrors).
 Residuals residuals(const RowMatrix& F, const std::vector<double>& area);
@@ -35,6 +41,8 @@ Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area);
 Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
                     const std::vector<double>& f_sums);
 Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area,
+                    const std::vector<double>& f_sums);
+Residuals residuals(const PackedViewFactors& F, const std::vector<double>& area,
                     const std::vector<double>& f_sums);
 
 // The share of each row going to the surroundings, 1 − Σ_j F_ij. Negative
@@ -77,5 +85,11 @@ ClosureScaling closure_view_factors(RowMatrix& S, const std::vector<double>& are
                                     const std::vector<double>& s_sums, std::vector<double>& f_sums);
 ClosureScaling closure_view_factors(SparseRowMatrix& S, const std::vector<double>& area,
                                     const std::vector<double>& s_sums, std::vector<double>& f_sums);
+// The same for packed S, which is not turned into F: on return d holds the
+// scaling with F = diag(1/A) D S D (PackedViewFactors(n, S.upper, d, A);
+// S itself may have been scaled by earlier rounds) and f_sums its row sums.
+ClosureScaling closure_scaling(PackedSymmetric& S, const std::vector<double>& area,
+                               const std::vector<double>& s_sums, std::vector<double>& f_sums,
+                               std::vector<double>& d);
 
 }  // namespace vfs

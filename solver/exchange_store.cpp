@@ -8,39 +8,29 @@
 namespace vfs {
 
 // Neither array is initialised here: the sink writes every entry of the
-// upper triangle (zeros included) and the mirror every one below, so each
-// page is first touched by the thread that computes its row, in parallel,
-// rather than all of them by one zeroing pass up front — in huge pages.
+// upper triangle (zeros included), so each page is first touched by the
+// thread that computes its row, in parallel, rather than all of them by one
+// zeroing pass up front — in huge pages.
 DenseExchange::DenseExchange(int64_t n)
-    : n_(n), S_(n, n), err_(new EstimateCode[size_t(n * (n + 1) / 2)]) {
-  advise_huge_pages(S_.data(), size_t(n) * size_t(n) * sizeof(double));
-  advise_huge_pages(err_.get(), size_t(n * (n + 1) / 2) * sizeof(EstimateCode));
+    : n_(n), S_{n, std::shared_ptr<double[]>(new double[size_t(packed_size(n))])},
+      err_(new EstimateCode[size_t(packed_size(n))]) {
+  advise_huge_pages(S_.upper.get(), size_t(packed_size(n)) * sizeof(double));
+  advise_huge_pages(err_.get(), size_t(packed_size(n)) * sizeof(EstimateCode));
 }
 
 UpperRowSink DenseExchange::sink() {
   return [this](int64_t i, std::span<const UpperEntry> upper) {
-    EstimateCode* e = err_.get() + index(i, i);
-    double* row = S_.data() + i * n_;
+    EstimateCode* e = err_.get() + index(i, 0);
+    double* row = S_.row(i);
     int64_t j = i;
     for (const UpperEntry& u : upper) {
-      for (; j < u.j; ++j) row[j] = 0.0, e[j - i] = 0;
+      for (; j < u.j; ++j) row[j] = 0.0, e[j] = 0;
       row[j] = u.exchange;
-      e[j - i] = encode_estimate(u.error);
+      e[j] = encode_estimate(u.error);
       ++j;
     }
-    for (; j < n_; ++j) row[j] = 0.0, e[j - i] = 0;
+    for (; j < n_; ++j) row[j] = 0.0, e[j] = 0;
   };
-}
-
-void DenseExchange::finish_assembly() {
-  // Lower = upper transposed, tile by tile so both sides stay in cache.
-  constexpr int64_t kTile = 64;
-  double* S = S_.data();
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int64_t i0 = 0; i0 < n_; i0 += kTile)
-    for (int64_t j0 = 0; j0 <= i0; j0 += kTile)
-      for (int64_t i = i0; i < std::min(n_, i0 + kTile); ++i)
-        for (int64_t j = j0; j < std::min(i, j0 + kTile); ++j) S[i * n_ + j] = S[j * n_ + i];
 }
 
 void DenseExchange::add_error(int64_t i, int64_t j, double e) {
@@ -52,9 +42,9 @@ RowSource DenseExchange::error_view_factors(const std::vector<double>& area) con
   RowSource src;
   src.rows = src.cols = n_;
   const int64_t n = n_;
-  src.fill = [err = err_, area, n](int64_t i, double* out) {
-    const auto at = [&](int64_t a, int64_t b) { return err[a * n - a * (a - 1) / 2 + (b - a)]; };
-    for (int64_t j = 0; j < n; ++j) out[j] = decode_estimate(j >= i ? at(i, j) : at(j, i)) / area[i];
+  src.fill = [err = err_, area, n](int64_t i0, int64_t i1, double* out) {
+    expand_packed_rows(n, i0, i1, out,
+                       [&](int64_t i, int64_t, int64_t k) { return decode_estimate(err[k]) / area[i]; });
   };
   return src;
 }

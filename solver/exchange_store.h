@@ -3,10 +3,11 @@
 // result storage. Both receive the upper rows from assemble() (concurrently,
 // each row once) and then offer S as a matrix the enclosure rules work on.
 //
-// Dense: S as a full N × N matrix (it becomes F in place) and the error
-// estimates as the packed upper triangle in 16-bit codes rounded up
-// (solver/estimate_code.h) — an eighth of the dense matrix — so the peak
-// stays near 1.125 × 8N² bytes, and fresh memory (which this machine zeroes
+// Dense: S as its packed upper triangle (solver/packed_symmetric.h; the
+// result keeps it, F is formed from it where read: io/packed_view_factors.h)
+// and the error estimates as the packed upper triangle in 16-bit codes
+// rounded up (solver/estimate_code.h), so the peak stays near
+// (0.5 + 0.0625) × 8N² bytes, and fresh memory (which this machine zeroes
 // slowly on first touch) is that much less.
 // Sparse: the upper rows as they come, then S and the error estimates as CSR
 // with the same structure: memory O(nnz + N), never N².
@@ -18,18 +19,19 @@
 #include "io/result.h"
 #include "solver/assemble.h"
 #include "solver/estimate_code.h"
+#include "solver/packed_symmetric.h"
 #include "solver/triangle_row_blocks.h"
 
 namespace vfs {
 
 class DenseExchange {
  public:
-  using Matrix = RowMatrix;
+  using Matrix = PackedSymmetric;
   // A stored estimate is below this factor times the computed one (16-bit codes).
   static constexpr double kStoredAbove = 1.0 + 1.0 / 128;
   explicit DenseExchange(int64_t n);
-  UpperRowSink sink();  // writes the upper triangle only (contiguous rows)
-  void finish_assembly();  // mirrors it into the lower triangle, in tiles
+  UpperRowSink sink();  // writes the packed upper triangle (contiguous rows)
+  void finish_assembly() {}  // nothing to mirror: S stays packed
   Matrix& exchange() { return S_; }
   // f(i, j, err S_ij) for every i <= j with a non-zero estimate.
   template <class Fn> void for_each_upper_error(Fn&& f) const;
@@ -43,12 +45,11 @@ class DenseExchange {
   RowSource error_view_factors(const std::vector<double>& area) const;
   // No-op: dense zeros stay in place.
   void drop_zeros() {}
-  RowMatrix take_view_factors() { return std::move(S_); }
 
  private:
-  int64_t index(int64_t i, int64_t j) const { return i * n_ - i * (i - 1) / 2 + (j - i); }
+  int64_t index(int64_t i, int64_t j) const { return packed_base(n_, i) + j; }
   int64_t n_;
-  RowMatrix S_;
+  PackedSymmetric S_;
   std::shared_ptr<EstimateCode[]> err_;  // packed upper triangle, row by row
 };
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "io/result.h"
+#include "solver/packed_symmetric.h"
 
 namespace vfs {
 
@@ -31,6 +32,13 @@ void update_row(SparseRowMatrix& m, int64_t i, Fn&& f) {
   const int64_t* idx = m.innerIndexPtr();
   double* val = m.valuePtr();
   for (int64_t k = m.outerIndexPtr()[i]; k < m.outerIndexPtr()[i + 1]; ++k) val[k] = f(idx[k], val[k]);
+}
+// Packed symmetric: only j >= i (the entries below the diagonal are the
+// same storage, reached from row j).
+template <class Fn>
+void update_row(PackedSymmetric& m, int64_t i, Fn&& f) {
+  double* row = m.row(i);
+  for (int64_t j = i; j < m.n; ++j) row[j] = f(j, row[j]);
 }
 
 }  // namespace vfs

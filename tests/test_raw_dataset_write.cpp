@@ -77,8 +77,9 @@ TEST_F(RawDatasetWrite, AFailingSourceIsReportedByName) {
 TEST(RawFloat32Rows, BlocksSplitInsideRowsGetEveryEntryOnce) {
   constexpr uint64_t rows = 7, cols = 13;
   auto value = [](int64_t i, uint64_t j) { return 1e-9 * double(i) + 1.000001e-13 * double(j); };
-  const std::function<void(int64_t, double*)> fill = [&](int64_t i, double* out) {
-    for (uint64_t j = 0; j < cols; ++j) out[j] = value(i, j);
+  const vfs::RowBlockFill fill = [&](int64_t i0, int64_t i1, double* out) {
+    for (int64_t i = i0; i < i1; ++i)
+      for (uint64_t j = 0; j < cols; ++j) *out++ = value(i, j);
   };
   const vfs::RawBytes bytes = vfs::float32_bytes_of_rows(cols, fill);
   std::vector<float> whole(rows * cols, -1.0f);
@@ -87,6 +88,26 @@ TEST(RawFloat32Rows, BlocksSplitInsideRowsGetEveryEntryOnce) {
           reinterpret_cast<char*>(whole.data()) + first);
   for (uint64_t i = 0; i < rows; ++i)
     for (uint64_t j = 0; j < cols; ++j) ASSERT_EQ(whole[i * cols + j], float(value(int64_t(i), j)));
+}
+
+// The same for float64 rows: the bytes are the doubles themselves.
+TEST(RawFloat64Rows, BlocksSplitInsideRowsGetEveryEntryOnce) {
+  constexpr uint64_t rows = 9, cols = 11;
+  auto value = [](int64_t i, uint64_t j) { return 0.1 * double(i) + 1e-7 * double(j) + 1e-17; };
+  int calls = 0;
+  const vfs::RowBlockFill fill = [&](int64_t i0, int64_t i1, double* out) {
+    ++calls;
+    for (int64_t i = i0; i < i1; ++i)
+      for (uint64_t j = 0; j < cols; ++j) *out++ = value(i, j);
+  };
+  const vfs::RawBytes bytes = vfs::float64_bytes_of_rows(cols, fill);
+  std::vector<double> whole(rows * cols, -1.0);
+  const uint64_t total = rows * cols * sizeof(double), step = 17 * sizeof(double);
+  for (uint64_t first = 0; first < total; first += step)
+    bytes(first, std::min(step, total - first), reinterpret_cast<char*>(whole.data()) + first);
+  EXPECT_EQ(calls, int((total + step - 1) / step));  // one block of rows per call
+  for (uint64_t i = 0; i < rows; ++i)
+    for (uint64_t j = 0; j < cols; ++j) ASSERT_EQ(whole[i * cols + j], value(int64_t(i), j));
 }
 
 TEST(RawFloat32Rows, OutOfRangeBecomesInfinityAsInHdf5) {

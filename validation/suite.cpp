@@ -84,7 +84,7 @@ std::vector<ValidationOutcome> run_case(const std::string& dir, const std::strin
     } else if (c.kind == "patch_pair") {
       const int to = surface_index(r, c.to, scene_file);
       const int64_t i = r.first_patch[from] + c.from_patch, j = r.first_patch[to] + c.to_patch;
-      o.computed = r.view_factors(i, j);
+      o.computed = r.F(i, j);
       o.estimate = r.error_estimates.size() ? r.error_estimates(i, j) : -1.0;
     } else {
       throw InputError(dir + "/expected.json: unknown check kind '" + c.kind + "'");
