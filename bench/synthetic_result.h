@@ -52,7 +52,7 @@ inline vfs::ViewFactorResult synthetic_cube_result(int n) {
   r.error_rows.rows = r.error_rows.cols = N;
   const std::vector<double> area = r.patch_area;
   r.error_rows.fill = [upper, area, N](int64_t i0, int64_t i1, double* out) {
-    vfs::expand_packed_rows(N, i0, i1, out,
+    vfs::expand_packed_rows(N, i0, i1, out, upper->data(),
                             [&](int64_t i, int64_t, int64_t k) { return double((*upper)[k]) / area[i]; });
   };
   r.tolerance = 1e-6;

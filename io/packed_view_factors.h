@@ -31,7 +31,8 @@ class PackedViewFactors {
   }
   // Rows [i0, i1) into out, n values a row.
   void rows(int64_t i0, int64_t i1, double* out) const {
-    expand_packed_rows(n_, i0, i1, out, [this](int64_t i, int64_t j, int64_t k) { return value(i, j, k); });
+    expand_packed_rows(n_, i0, i1, out, s_.get(),
+                       [this](int64_t i, int64_t j, int64_t k) { return value(i, j, k); });
   }
   // The whole matrix (small scenes; N² doubles).
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dense() const;

@@ -401,9 +401,9 @@ namespace {
 // cache rather than one row stride per entry. Tile rows go to threads;
 // their worst entries are merged in tile-row order with the same strict
 // comparison, so the worst pair is the one the serial scan finds.
-// `at(i, j)` is F_ij.
-template <class At>
-Residuals tiled_residuals(int64_t n, At&& at, const std::vector<double>& area,
+// `pair(i, j)` is (F_ij, F_ji), i < j.
+template <class Pair>
+Residuals tiled_residuals(int64_t n, Pair&& pair, const std::vector<double>& area,
                           const std::vector<double>& f_sums) {
   Residuals r;
   note_closure(r, f_sums);
@@ -415,8 +415,10 @@ Residuals tiled_residuals(int64_t n, At&& at, const std::vector<double>& area,
     const int64_t i0 = t * kTile;
     for (int64_t j0 = i0; j0 < n; j0 += kTile)
       for (int64_t i = i0; i < std::min(n, i0 + kTile); ++i)
-        for (int64_t j = std::max(j0, i + 1); j < std::min(n, j0 + kTile); ++j)
-          note_reciprocity(part[size_t(t)], area, i, j, at(i, j), at(j, i));
+        for (int64_t j = std::max(j0, i + 1); j < std::min(n, j0 + kTile); ++j) {
+          const auto [fij, fji] = pair(i, j);
+          note_reciprocity(part[size_t(t)], area, i, j, fij, fji);
+        }
   }
   for (const Residuals& p : part)
     if (p.max_reciprocity > r.max_reciprocity) {
@@ -430,12 +432,21 @@ Residuals tiled_residuals(int64_t n, At&& at, const std::vector<double>& area,
 
 Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
                     const std::vector<double>& f_sums) {
-  return tiled_residuals(F.rows(), [&](int64_t i, int64_t j) { return F(i, j); }, area, f_sums);
+  return tiled_residuals(
+      F.rows(), [&](int64_t i, int64_t j) { return std::pair{F(i, j), F(j, i)}; }, area, f_sums);
 }
 
 Residuals residuals(const PackedViewFactors& F, const std::vector<double>& area,
                     const std::vector<double>& f_sums) {
-  return tiled_residuals(F.size(), [&](int64_t i, int64_t j) { return F(i, j); }, area, f_sums);
+  // Packed: both from the one stored S_ij (no mirror to fetch).
+  const int64_t n = F.size();
+  return tiled_residuals(
+      n,
+      [&](int64_t i, int64_t j) {
+        const double v = F.upper()[packed_base(n, i) + j];
+        return std::pair{F.from_exchange(i, j, v), F.from_exchange(j, i, v)};
+      },
+      area, f_sums);
 }
 
 Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area) {

@@ -43,7 +43,7 @@ RowSource DenseExchange::error_view_factors(const std::vector<double>& area) con
   src.rows = src.cols = n_;
   const int64_t n = n_;
   src.fill = [err = err_, area, n](int64_t i0, int64_t i1, double* out) {
-    expand_packed_rows(n, i0, i1, out,
+    expand_packed_rows(n, i0, i1, out, err.get(),
                        [&](int64_t i, int64_t, int64_t k) { return decode_estimate(err[k]) / area[i]; });
   };
   return src;
