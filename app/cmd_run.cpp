@@ -58,6 +58,7 @@ int run(const RunArgs& a) {
   ComputeOptions opt;
   opt.solver = s;
   opt.threads = a.threads.value_or(0);
+  opt.matrix_up_to_bytes = 0;  // F only goes to the file: keep it packed
   opt.progress = !a.quiet && isatty(STDERR_FILENO);
   install_interrupt_handlers();
   opt.cancel = &interrupt_flag();

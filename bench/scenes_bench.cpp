@@ -102,6 +102,7 @@ ViewFactorResult timed(const vfs::Scene& scene, int threads, const vfs::SolverSe
   vfs::ComputeOptions opt;
   opt.solver = s;
   opt.threads = threads;
+  opt.matrix_up_to_bytes = 0;  // as `vfsolve run`: F only goes to the file
   configure(opt);
   const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();

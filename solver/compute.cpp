@@ -303,13 +303,14 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
     if (s.order == 0) r.error_rows = store.error_view_factors(area);
     // Small results carry F and the estimates as matrices too (callers index
     // them); large ones only packed and row by row: no N × N matrix.
-    const bool small = int64_t(n) * n * 8 <= options.matrix_up_to_bytes;
-    if (r.error_rows && small) {
+    constexpr int64_t kEstimateMatrixBytes = int64_t(64) << 20;
+    const int64_t bytes = int64_t(n) * n * 8;
+    if (r.error_rows && bytes <= kEstimateMatrixBytes) {
       r.error_estimates.resize(n, n);
       if (n > 0) r.error_rows.fill(0, n, r.error_estimates.data());
       r.error_rows = {};
     }
-    if (small) r.view_factors = F.dense();
+    if (bytes <= options.matrix_up_to_bytes) r.view_factors = F.dense();
     else r.view_factors_packed = F;
   }
   return r;

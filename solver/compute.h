@@ -15,10 +15,11 @@ struct ComputeOptions {
   int threads = 0;        // 0: OpenMP's default
   bool progress = false;
   const CancelFlag* cancel = nullptr;  // set during the assembly: throws Cancelled
-  // Dense runs whose N² doubles are at most this many bytes return F and the
-  // estimates as matrices (view_factors, error_estimates); larger ones keep F
-  // packed (view_factors_packed) and the estimates as rows (error_rows),
-  // which the file then stores in float32 (docs/hdf5-layout.md).
+  // Dense runs whose N² doubles are at most this many bytes return F as a
+  // matrix (view_factors), for callers that index it; larger ones keep it
+  // packed (view_factors_packed). `vfsolve run` sets 0: its F only goes to
+  // the file. (The estimates are a matrix up to 64 MiB whatever this is:
+  // beyond, rows, stored in float32, docs/hdf5-layout.md.)
   int64_t matrix_up_to_bytes = int64_t(64) << 20;
 };
 

@@ -176,7 +176,7 @@ std::string cube_scene(int patches) {
                                     std::to_string(patches) + "]");
 }
 
-// A run kept packed (as every run beyond 64 MiB is) holds no N × N matrix
+// A run kept packed (as every `vfsolve run` is) holds no N × N matrix
 // and has the very F, estimates, sums and residuals of the same run as
 // matrices, for any thread count, and writes the same datasets.
 TEST_F(PackedResult, ARunKeptPackedIsTheRunAsMatrices) {
@@ -190,14 +190,10 @@ TEST_F(PackedResult, ARunKeptPackedIsTheRunAsMatrices) {
   const int64_t n = int64_t(m.patch_area.size());
   ASSERT_EQ(m.view_factors.rows(), n);
   EXPECT_EQ(p.view_factors.size(), 0);
-  EXPECT_EQ(p.error_estimates.size(), 0);
   ASSERT_EQ(p.view_factors_packed.size(), n);
-  ASSERT_TRUE(bool(p.error_rows));
   EXPECT_TRUE(p.dense_view_factors() == m.view_factors);
   EXPECT_TRUE(q.dense_view_factors() == m.view_factors);
-  RowMatrix e(n, n);
-  p.error_rows.fill(0, n, e.data());
-  EXPECT_TRUE(e == m.error_estimates);
+  EXPECT_TRUE(p.error_estimates == m.error_estimates);  // a matrix up to 64 MiB either way
   EXPECT_TRUE(p.surface_view_factors == m.surface_view_factors);
   EXPECT_EQ(p.ambient_view_factors, m.ambient_view_factors);
   EXPECT_EQ(p.max_reciprocity_error, m.max_reciprocity_error);
@@ -207,7 +203,7 @@ TEST_F(PackedResult, ARunKeptPackedIsTheRunAsMatrices) {
   const ViewFactorResult a = read_result(path("m.h5")), b = read_result(path("p.h5"));
   EXPECT_TRUE(a.view_factors == b.view_factors);
   EXPECT_TRUE(a.view_factors == m.view_factors);
-  EXPECT_TRUE(a.error_estimates.cast<float>() == b.error_estimates.cast<float>());
+  EXPECT_TRUE(a.error_estimates == b.error_estimates);
 }
 
 }  // namespace
