@@ -15,6 +15,12 @@ struct ComputeOptions {
   int threads = 0;        // 0: OpenMP's default
   bool progress = false;
   const CancelFlag* cancel = nullptr;  // set during the assembly: throws Cancelled
+  // Dense runs whose N² doubles are at most this many bytes return F as a
+  // matrix (view_factors), for callers that index it; larger ones keep it
+  // packed (view_factors_packed). `vfsolve run` sets 0: its F only goes to
+  // the file. (The estimates are a matrix up to 64 MiB whatever this is:
+  // beyond, rows, stored in float32, docs/hdf5-layout.md.)
+  int64_t matrix_up_to_bytes = int64_t(64) << 20;
 };
 
 struct ComputeReport {
