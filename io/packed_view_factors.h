@@ -38,6 +38,7 @@ class PackedViewFactors {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dense() const;
 
   const double* upper() const { return s_.get(); }
+  const std::vector<double>& scaling() const { return d_; }  // d (all 1: no scaling)
   // F_ij from the stored S_ij = v. The same expression, in the same order,
   // as the in-place S → F pass it replaces (closure: v (d_i d_j) / A_i;
   // without: d = 1), so F is bit-identical to what that pass wrote.

@@ -16,6 +16,7 @@
 #include "solver/occluders.h"
 #include "solver/orientation.h"
 #include "solver/patches.h"
+#include "solver/triangle_row_blocks.h"
 #include "solver/visibility.h"
 
 namespace vfs {
@@ -109,12 +110,47 @@ void drop_small(Store& store, const std::vector<double>& area, double threshold,
 }
 
 // Surface factors: area-weighted over the emitting surface's patches.
-// Dense (packed): Σ_j over each receiving surface's (contiguous) patch
-// range, rows of one emitting surface per thread, formed in blocks (one
-// buffer per thread), each out(k, ·) summed in row order.
+// Dense (packed), up to kPackedSurfaces surfaces: A_i F_ij = d_i S_ij d_j,
+// so each surface pair's exchange is summed from the upper triangle once
+// (a term j > i counts for (k, t) and (t, k)), in the fixed row blocks of
+// triangle_row_blocks with one S × S partial each, added in block order (the
+// same for any thread count). More surfaces (16 S × S partials would be
+// large): Σ_j over each receiving surface's (contiguous) patch range, rows
+// of one emitting surface per thread, formed in blocks, each out(k, ·)
+// summed in row order.
+constexpr int kPackedSurfaces = 256;
+
+void add_surface_exchange(const PackedViewFactors& F, const PatchLayout& layout, RowMatrix& out) {
+  const int S = int(out.rows());
+  const int64_t n = F.size();
+  const double* d = F.scaling().data();
+  const auto start = triangle_row_blocks(n);
+  std::vector<RowMatrix> part(kTriangleBlocks, RowMatrix::Zero(S, S));
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int b = 0; b < kTriangleBlocks; ++b) {
+    RowMatrix& p = part[size_t(b)];
+    for (int64_t i = start[b]; i < start[b + 1]; ++i) {
+      const double* row = F.upper() + packed_base(n, i);  // row[j], j >= i
+      const int k = layout.patches[i].surface;
+      p(k, k) += d[i] * row[i] * d[i];
+      for (int t = 0; t < S; ++t) {
+        const int64_t j0 = std::max(int64_t(layout.first_patch[t]), i + 1);
+        const int64_t j1 = layout.first_patch[t] + layout.patch_count[t];
+        if (j0 >= j1) continue;
+        double s = 0.0;
+        for (int64_t j = j0; j < j1; ++j) s += row[j] * d[j];
+        p(k, t) += d[i] * s;
+        p(t, k) += d[i] * s;
+      }
+    }
+  }
+  for (const RowMatrix& p : part) out += p;
+}
+
 void add_surface_rows(const PackedViewFactors& F, const PatchLayout& layout,
                       const std::vector<double>& area, RowMatrix& out) {
   const int S = int(out.rows());
+  if (S <= kPackedSurfaces) return add_surface_exchange(F, layout, out);
   const int64_t n = F.size();
   constexpr int64_t kBlock = 32;
 #pragma omp parallel

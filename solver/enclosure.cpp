@@ -324,6 +324,19 @@ double largest_change(const PackedSymmetric& S, const Eigen::VectorXd& total) {
   return worst;
 }
 
+// Σ_j F_ij of F = diag(1/A) D S D as d_i (S d)_i / A_i: one product from the
+// upper triangle (fixed row blocks: the same for any thread count), not a
+// pass forming every F_ij with its division — the sums agree with those of
+// the stored F to round-off.
+std::vector<double> view_factor_sums(const PackedSymmetric& S, const std::vector<double>& d,
+                                     const std::vector<double>& area) {
+  const Eigen::VectorXd dv = Eigen::Map<const Eigen::VectorXd>(d.data(), Eigen::Index(d.size()));
+  const Eigen::VectorXd Sd = times(S, dv);
+  std::vector<double> f(d.size());
+  for (size_t i = 0; i < f.size(); ++i) f[i] = d[i] * Sd[Eigen::Index(i)] / area[i];
+  return f;
+}
+
 // closure() for packed S, without writing F: each round finds d (Newton,
 // or Sinkhorn–Knopp) and reads the row sums of F = diag(1/A) D S D in one
 // pass; when they close, d is the answer (F is formed from S and d where it
@@ -357,13 +370,13 @@ ClosureScaling packed_closure(PackedSymmetric& S, const std::vector<double>& are
     }
     total = total.cwiseProduct(d);
     d_now.assign(d.data(), d.data() + n);
-    f_sums = packed_sums(PackedViewFactors(n, S.upper, d_now, area));
+    f_sums = view_factor_sums(S, d_now, area);
     out.max_relative_change = largest_change(S, total);
     ++out.iterations;
     trial = true;
     for (int64_t i = 0; i < n; ++i) S1[i] = f_sums[size_t(i)] * area[size_t(i)];  // d_i (S d)_i
   }
-  if (!trial) f_sums = packed_sums(PackedViewFactors(n, S.upper, d_now, area));
+  if (!trial) f_sums = view_factor_sums(S, d_now, area);
   d_out = std::move(d_now);
   return out;
 }

@@ -119,7 +119,9 @@ TEST(PackedClosure, ClosesAsTheDenseScalingDoes) {
       ASSERT_NEAR(x.area[size_t(i)] * F(i, j), x.area[size_t(j)] * F(j, i), 1e-16);
     }
     ASSERT_NEAR(sum, 1.0, 1e-13);
-    ASSERT_NEAR(f_sums[size_t(i)], sum, 1e-15);
+    // f_sums come from d_i (S d)_i / A_i, not from the stored entries: the
+    // same to round-off of a 300-term sum.
+    ASSERT_NEAR(f_sums[size_t(i)], sum, 1e-14);
   }
 }
 
