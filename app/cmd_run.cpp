@@ -68,8 +68,11 @@ int run(const RunArgs& a) {
   opt.cancel = &interrupt_flag();
   ComputeReport rep;
   ViewFactorResult r;
+  std::string closure_impossible;  // why enforcing closure failed, reported below
   try {
     r = compute_view_factors(scene, opt, &rep);
+  } catch (const ClosureImpossible& e) {
+    closure_impossible = e.what();
   } catch (const Cancelled& c) {
     const int signo = interrupt_flag().load();
     fmt::print(stderr,
@@ -113,6 +116,11 @@ int run(const RunArgs& a) {
                "warning: {}: --force-closure: raw row sums miss 1 by more than {:.3g} at {}; "
                "closure enforced anyway\n",
                a.scene, limit, names);
+  }
+  if (!closure_impossible.empty()) {
+    fmt::print(stderr, "error: {}: {}; nothing written, {} untouched (--enforce none keeps the raw rows)\n",
+               a.scene, closure_impossible, a.output);
+    return 1;
   }
   write_result(a.output, r);
 

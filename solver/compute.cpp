@@ -279,6 +279,19 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   const auto F_held = view_factors();
   const auto& F = unwrap(F_held);
   if (scale) {
+    // Scaling that cannot close (it diverges, or leaves rows far from 1) is
+    // refused rather than written; rows that see nothing stay 0 (a flipped
+    // surface, reported on its own).
+    double worst = 0.0;
+    int64_t at = 0;
+    for (int64_t i = 0; i < n; ++i)
+      if (f_sums[size_t(i)] != 0 && !(std::abs(1.0 - f_sums[size_t(i)]) <= worst))
+        worst = std::abs(1.0 - f_sums[size_t(i)]), at = i;
+    if (!(worst <= s.tolerance))
+      throw ClosureImpossible(fmt::format(
+          "closure cannot be enforced: after symmetric scaling the rows still miss 1 by {:.3g} "
+          "(at {}); no scaling closes rows whose surfaces see only each other but differ in area",
+          worst, patch_label(scene, layout, at)));
     rep.scaled = true;
     rep.scaling_iterations = c.iterations;
     rep.scaling_max_relative_change = c.max_relative_change;

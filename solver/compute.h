@@ -1,6 +1,7 @@
 #pragma once
 // A scene in, a checked view-factor result out: patches, assembly,
 // enforcement, residuals and per-surface factors.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,13 @@
 #include "solver/cancellation.h"
 
 namespace vfs {
+
+// Closure was asked for but no symmetric scaling closes the rows (two
+// surfaces that see only each other but differ in area): no result.
+class ClosureImpossible : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct ComputeOptions {
   SolverSettings solver;  // the scene's, with the command line's overrides applied

@@ -364,3 +364,17 @@ TEST_F(Cli, AResultOfAView3dFileExportsItsEmissivities) {
   ASSERT_EQ(values.size(), n + n * n + n);
   for (size_t k = n + n * n; k < values.size(); ++k) EXPECT_EQ(values[k], 0.5);
 }
+
+TEST_F(Cli, ForcedClosureThatNoScalingReachesWritesNothing) {
+  // Two facing disks of different size see only each other: d1 d2 S12 would
+  // have to be both A1 and A2. The scaling diverged and a NaN reached the writer.
+  const std::string scene = write("disks.yaml", R"(
+surfaces:
+  - {name: d1, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [1, 4]}
+  - {name: d2, type: disk, center: [0, 0, 0.5], normal: [0, 0, -1], radius: 2, patches: [1, 4]}
+)");
+  const CommandResult r = vfsolve("run " + scene + " -o " + path("fc.h5") + " --enclosure true --force-closure");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("closure cannot be enforced"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(path("fc.h5")));
+}
