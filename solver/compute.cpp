@@ -342,14 +342,19 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   r.pairs_hidden = counts.pairs_hidden;
   r.pairs_partly_obstructed = counts.pairs_partly_obstructed;
   r.shadow_rays = counts.rays;
+  // Closure moved each F_ij by at most rel / (1 − rel) of its final value
+  // (rel = max |t_i t_j − 1|, t the total scaling): the estimates of F after
+  // enforcement include that, as does their maximum (F_ij <= 1).
+  const double rel = scale ? c.max_relative_change : 0.0;
+  const double widen = rel > 0 ? (rel < 1 ? rel / (1 - rel) : 1.0) : 0.0;
   // −1: not estimated (the fixed-order seed method has no estimate).
-  r.max_error_estimate = s.order != 0 ? -1.0 : max_error;
+  r.max_error_estimate = s.order != 0 ? -1.0 : max_error + widen;
   if constexpr (std::is_same_v<typename Store::Matrix, SparseRowMatrix>) {
     r.sparse = true;
-    if (s.order == 0) r.error_estimates_sparse = store.error_view_factors(area);
+    if (s.order == 0) r.error_estimates_sparse = store.error_view_factors(area, widen);
     r.view_factors_sparse = store.take_view_factors();
   } else {
-    if (s.order == 0) r.error_rows = store.error_view_factors(area);
+    if (s.order == 0) r.error_rows = store.error_view_factors(area, F, widen);
     // Small results carry F and the estimates as matrices too (callers index
     // them); large ones only packed and row by row: no N × N matrix.
     constexpr int64_t kEstimateMatrixBytes = int64_t(64) << 20;

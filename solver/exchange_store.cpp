@@ -38,13 +38,16 @@ void DenseExchange::add_error(int64_t i, int64_t j, double e) {
   x = encode_estimate(decode_estimate(x) + e);
 }
 
-RowSource DenseExchange::error_view_factors(const std::vector<double>& area) const {
+RowSource DenseExchange::error_view_factors(const std::vector<double>& area, const PackedViewFactors& F,
+                                             double widen) const {
   RowSource src;
   src.rows = src.cols = n_;
   const int64_t n = n_;
-  src.fill = [err = err_, area, n](int64_t i0, int64_t i1, double* out) {
-    expand_packed_rows(n, i0, i1, out, err.get(),
-                       [&](int64_t i, int64_t, int64_t k) { return decode_estimate(err[k]) / area[i]; });
+  src.fill = [err = err_, area, n, F, widen](int64_t i0, int64_t i1, double* out) {
+    expand_packed_rows(n, i0, i1, out, err.get(), [&](int64_t i, int64_t j, int64_t k) {
+      const double e = decode_estimate(err[k]) / area[i];
+      return widen == 0 ? e : e + widen * F.from_exchange(i, j, F.upper()[k]);
+    });
   };
   return src;
 }
@@ -99,10 +102,13 @@ void SparseExchange::add_error(int64_t i, int64_t j, double e) {
   if (j != i) E_.coeffRef(j, i) += e;
 }
 
-SparseRowMatrix SparseExchange::error_view_factors(const std::vector<double>& area) const {
+SparseRowMatrix SparseExchange::error_view_factors(const std::vector<double>& area, double widen) const {
   SparseRowMatrix F = E_;
   for (int64_t i = 0; i < F.rows(); ++i)
-    for (SparseRowMatrix::InnerIterator it(F, i); it; ++it) it.valueRef() /= area[i];
+    for (SparseRowMatrix::InnerIterator it(F, i); it; ++it) {
+      it.valueRef() /= area[i];
+      if (widen != 0) it.valueRef() += widen * S_.coeff(i, it.col());
+    }
   F.prune([](int64_t, int64_t, double v) { return v != 0.0; });
   F.makeCompressed();
   return F;

@@ -16,6 +16,7 @@
 
 #include <omp.h>
 
+#include "io/packed_view_factors.h"
 #include "io/result.h"
 #include "solver/assemble.h"
 #include "solver/estimate_code.h"
@@ -42,7 +43,10 @@ class DenseExchange {
   template <class Fn> std::vector<double> error_row_sums(Fn&& f) const;
   void add_error(int64_t i, int64_t j, double e);  // i <= j
   // The estimates of F_ij = S_ij / A_i, for the result (row by row).
-  RowSource error_view_factors(const std::vector<double>& area) const;
+  // `F` and `widen`: closure scaled F to F by at most `widen` × F_ij (from
+  // the estimated raw value), which each estimate then includes.
+  RowSource error_view_factors(const std::vector<double>& area, const PackedViewFactors& F,
+                               double widen) const;
   // No-op: dense zeros stay in place.
   void drop_zeros() {}
 
@@ -65,7 +69,8 @@ class SparseExchange {
   template <class Fn> void for_each_upper_error(Fn&& f) const;
   template <class Fn> std::vector<double> error_row_sums(Fn&& f) const;  // serially here
   void add_error(int64_t i, int64_t j, double e);
-  SparseRowMatrix error_view_factors(const std::vector<double>& area) const;
+  // The same widening, from F as exchange() holds it after closure.
+  SparseRowMatrix error_view_factors(const std::vector<double>& area, double widen) const;
   // Removes entries whose S became exactly zero (dropped), keeping their
   // estimates.
   void drop_zeros();

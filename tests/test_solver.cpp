@@ -157,6 +157,40 @@ surfaces:
   EXPECT_LE(r.max_error_estimate, 0.25 * 1e-6);
 }
 
+// Closure moves entries; the estimates written after it must cover that
+// move on top of the raw error (a flagged pair's error spread by the scaling
+// onto entries whose estimates still said 1e-6 was the failure). Checked
+// against the same run without enforcement, dense and sparse.
+TEST(Assembly, EstimatesAfterClosureCoverWhatItMoved) {
+  const Scene scene = parse_scene(R"(
+solver: {tolerance: 1.0e-3}
+surfaces:
+  - {name: in, type: sphere, center: [0, 0, 0], radius: 1, patches: [2, 4]}
+  - {name: out, type: sphere, center: [0, 0, 0], radius: 1.1, patches: [2, 4], flip: true}
+)", "spheres.yaml");
+  for (const Storage storage : {Storage::dense, Storage::sparse}) {
+    ComputeOptions raw, closed;
+    raw.solver = closed.solver = scene.solver;
+    raw.solver.storage = closed.solver.storage = storage;
+    raw.solver.enforce = Enforce::none;
+    const ViewFactorResult a = compute_view_factors(scene, raw), b = compute_view_factors(scene, closed);
+    ASSERT_GT(b.closure_max_relative_change, 0.0);
+    const RowMatrix Fa = storage == Storage::sparse ? RowMatrix(a.view_factors_sparse) : a.view_factors;
+    const RowMatrix Fb = storage == Storage::sparse ? RowMatrix(b.view_factors_sparse) : b.view_factors;
+    const RowMatrix Ea = storage == Storage::sparse ? RowMatrix(a.error_estimates_sparse) : a.error_estimates;
+    const RowMatrix Eb = storage == Storage::sparse ? RowMatrix(b.error_estimates_sparse) : b.error_estimates;
+    ASSERT_EQ(Fb.rows(), 16);
+    double moved = 0.0;
+    for (int i = 0; i < 16; ++i)
+      for (int j = 0; j < 16; ++j) {
+        moved = std::max(moved, std::abs(Fb(i, j) - Fa(i, j)));
+        EXPECT_GE(Eb(i, j), Ea(i, j) + std::abs(Fb(i, j) - Fa(i, j)) * (1 - 1e-9)) << i << " " << j;
+      }
+    EXPECT_GT(moved, 0.0);
+    EXPECT_GE(b.max_error_estimate, a.max_error_estimate + moved * (1 - 1e-9));
+  }
+}
+
 TEST(Assembly, IdenticalForAnyThreadCount) {
   const Scene scene = two_plates_and_a_cylinder();
   ComputeOptions one, two, three;
