@@ -29,18 +29,20 @@ std::vector<MeshGroup> read_obj(const std::string& path) {
     auto [it, fresh] = by_name.try_emplace(shape.name, groups.size());
     if (fresh) groups.push_back({shape.name, {}});
     MeshGroup& g = groups[it->second];
+    // Faces before any `g`/`o` line belong to no named group.
+    const std::string where = shape.name.empty() ? "(no group)" : "of group '" + shape.name + "'";
     size_t k = 0;
     for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
       const size_t count = mesh.num_face_vertices[f];
       if (k + count > mesh.indices.size())
-        throw MeshError("'" + path + "': face " + std::to_string(f + 1) + " of '" + shape.name +
-                        "' runs past the index list");
+        throw MeshError("'" + path + "': face " + std::to_string(f + 1) + " " + where +
+                        " runs past the index list");
       std::vector<Vec3> facet;
       for (size_t c = 0; c < count; ++c, ++k) {
         const int vi = mesh.indices[k].vertex_index;
         if (vi < 0 || size_t(vi) >= nv)
-          throw MeshError("'" + path + "': face " + std::to_string(f + 1) + " of '" + shape.name +
-                          "' uses vertex " + std::to_string(vi + 1) + ", the file has " +
+          throw MeshError("'" + path + "': face " + std::to_string(f + 1) + " " + where +
+                          " uses vertex " + std::to_string(vi + 1) + ", the file has " +
                           std::to_string(nv));
         const Vec3 p(xyz[3 * vi], xyz[3 * vi + 1], xyz[3 * vi + 2]);
         if (!p.allFinite())
