@@ -16,6 +16,7 @@
 #include "solver/occluders.h"
 #include "solver/orientation.h"
 #include "solver/patches.h"
+#include "solver/resource_estimate.h"
 #include "solver/triangle_row_blocks.h"
 #include "solver/visibility.h"
 
@@ -357,9 +358,8 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
     if (s.order == 0) r.error_rows = store.error_view_factors(area, F, widen);
     // Small results carry F and the estimates as matrices too (callers index
     // them); large ones only packed and row by row: no N × N matrix.
-    constexpr int64_t kEstimateMatrixBytes = int64_t(64) << 20;
     const int64_t bytes = int64_t(n) * n * 8;
-    if (r.error_rows && bytes <= kEstimateMatrixBytes) {
+    if (r.error_rows && double(bytes) <= kEstimateMatrixBytes) {
       r.error_estimates.resize(n, n);
       if (n > 0) r.error_rows.fill(0, n, r.error_estimates.data());
       r.error_rows = {};

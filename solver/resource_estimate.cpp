@@ -35,7 +35,7 @@ ResourceEstimate estimate_resources(const Scene& scene, int threads, bool sparse
   for (const Surface& s : scene.surfaces) e.patches += s.patch_count();
   const double n = double(e.patches);
   e.pairs = n * (n + 1) / 2;
-  e.bytes = (sparse ? 0.0 : kDenseMatricesAtPeak * 8.0 * n * n) + kBytesPerPatch * n;
+  e.bytes = (sparse ? 0.0 : dense_matrices_at_peak(n) * 8.0 * n * n) + kBytesPerPatch * n;
   e.seconds = e.pairs * kSecondsPerPair / std::max(threads, 1);
   return e;
 }
@@ -46,7 +46,7 @@ std::string describe(const ResourceEstimate& e, int threads) {
                              format_bytes(uint64_t(std::min(e.bytes, 1.8e19))))
                : fmt::format("about {} of memory ({} dense {} x {} matrices of 8-byte entries)",
                              format_bytes(uint64_t(std::min(e.bytes, 1.8e19))),
-                             kDenseMatricesAtPeak, e.patches, e.patches);
+                             dense_matrices_at_peak(e.patches), e.patches, e.patches);
   return fmt::format("{} and roughly {} on {} thread{}", memory, duration_text(e.seconds), threads,
                      threads == 1 ? "" : "s");
 }
@@ -62,7 +62,7 @@ void refuse_if_too_large(const Scene& scene, const ResourceEstimate& e) {
       "({} N x N matrices of 8-byte entries), {} available; the most are on surface '{}' "
       "(field 'patches': {} patches); use fewer patches or sparse storage (`--storage sparse`)",
       scene.path, e.patches, format_bytes(uint64_t(std::min(e.bytes, 1.8e19))),
-      kDenseMatricesAtPeak, format_bytes(available), largest->name, largest->patch_count()));
+      dense_matrices_at_peak(e.patches), format_bytes(available), largest->name, largest->patch_count()));
 }
 
 }  // namespace vfs

@@ -18,10 +18,19 @@ struct ResourceEstimate {
   bool sparse = false;
 };
 
-// Dense N x N matrices of 8-byte entries held at the peak of a dense run:
-// the view factors, their error estimates as a packed triangle of 16-bit
-// codes (an eighth), and slack for the write.
-constexpr double kDenseMatricesAtPeak = 1.5;
+// Dense N x N matrices of 8-byte entries held at the peak of a dense run.
+// Large runs: S as a packed triangle (a half), the estimates as a packed
+// triangle of 16-bit codes (an eighth), and slack for the write's buffers
+// (measured 0.67 × at the end of compute, 0.72 × with the write, N = 9 600).
+// Results of at most kEstimateMatrixBytes also hold their estimates as a
+// float64 matrix (a whole one more).
+constexpr double kDenseMatricesAtPeak = 0.8;
+constexpr double kSmallDenseMatricesAtPeak = 1.8;
+constexpr double kEstimateMatrixBytes = 64.0 * 1024 * 1024;
+// The factor for n patches.
+inline double dense_matrices_at_peak(double n) {
+  return 8.0 * n * n <= kEstimateMatrixBytes ? kSmallDenseMatricesAtPeak : kDenseMatricesAtPeak;
+}
 
 // `sparse`: CSR storage, whose memory grows with the non-zeros, not N²; the
 // estimate then counts only what grows with N.

@@ -45,26 +45,28 @@ TEST_F(Resources, BillionPatchesAreRefusedInMillisecondsWithTheEstimate) {
 }
 
 TEST_F(Resources, MemoryLimitRefusesAModestSceneAndAllowsItWhenItFits) {
-  // 2 x 40 x 40 = 3200 patches: 1.5 x 3200^2 x 8 bytes = 123 MB of matrices.
+  // 2 x 40 x 40 = 3200 patches: 0.8 x 3200^2 x 8 bytes = 66 MB of matrices.
   std::string text = square("[40, 40]");
   text.replace(text.find("v: [1, 0, 0]}"), 13, "v: [1, 0, 0], patches: [40, 40]}");
   const std::string scene = write("modest.yaml", text);
   const std::string out = (dir_ / "out.h5").string();
-  const CommandResult refused = vfsolve("run " + scene + " -o " + out, "VFSOLVE_MEMORY_LIMIT=100000000");
+  const CommandResult refused = vfsolve("run " + scene + " -o " + out, "VFSOLVE_MEMORY_LIMIT=50000000");
   EXPECT_EQ(refused.status, 2) << refused.output;
-  EXPECT_NE(refused.output.find("3200 patches need about 11"), std::string::npos) << refused.output;
-  EXPECT_NE(refused.output.find("95.4 MiB available"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("3200 patches need about 6"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("47.7 MiB available"), std::string::npos) << refused.output;
   EXPECT_FALSE(fs::exists(out));
 
   const vfs::Scene s = vfs::parse_scene(text, "modest.yaml");
   const vfs::ResourceEstimate e = vfs::estimate_resources(s, 2);
   EXPECT_EQ(e.patches, 3200);
   EXPECT_DOUBLE_EQ(e.pairs, 3200.0 * 3201 / 2);
+  // 3200² doubles are 78 MiB, over the 64 MiB below which the estimates
+  // are a matrix too: the large-run factor.
   EXPECT_GT(e.bytes, vfs::kDenseMatricesAtPeak * 8.0 * 3200 * 3200);
   EXPECT_LT(e.bytes, (vfs::kDenseMatricesAtPeak + 0.1) * 8.0 * 3200 * 3200);
-  setenv("VFSOLVE_MEMORY_LIMIT", "200000000", 1);
-  EXPECT_NO_THROW(vfs::refuse_if_too_large(s, e));
   setenv("VFSOLVE_MEMORY_LIMIT", "100000000", 1);
+  EXPECT_NO_THROW(vfs::refuse_if_too_large(s, e));
+  setenv("VFSOLVE_MEMORY_LIMIT", "50000000", 1);
   EXPECT_THROW(vfs::refuse_if_too_large(s, e), vfs::InputError);
   unsetenv("VFSOLVE_MEMORY_LIMIT");
 }
