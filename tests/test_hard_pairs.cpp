@@ -143,22 +143,31 @@ surfaces:
 TEST_P(HardPairs, SphericalCapOf60DegreesAndItsLid) { expect_cap_and_lid(60, GetParam()); }
 TEST_P(HardPairs, SphericalCapOf120DegreesAndItsLid) { expect_cap_and_lid(120, GetParam()); }
 
-// The inside of a cone closed by its base disk: the base sees only the
+// The inside of a unit-radius cone of the given height on [2, 3] patches,
+// closed by its base disk in `base_sectors` sectors: the base sees only the
 // cone (F = 1, each base patch), so F(cone → base) = A_base/A_cone = R/ℓ
-// (ℓ the slant height) and the cone sees itself with the rest, 1 − R/ℓ.
-TEST_P(HardPairs, InsideAConeWithItsBase) {
-  const double tol = GetParam();
+// (ℓ = √(1 + height²) the slant height). Returns the result and R/ℓ.
+std::pair<ViewFactorResult, LD> expect_cone_over_its_base(const std::string& height, int base_sectors,
+                                                          LD slant, double tol) {
   const ViewFactorResult r = solve(R"(
 surfaces:
-  - {name: cone, type: cone, center: [0, 0, 0], axis: [0, 0, 1], height: 2, base_radius: 1, top_radius: 0, flip: true, patches: [2, 3]}
-  - {name: base, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [1, 2]}
-)",
+  - {name: cone, type: cone, center: [0, 0, 0], axis: [0, 0, 1], height: )" + height +
+                                       R"(, base_radius: 1, top_radius: 0, flip: true, patches: [2, 3]}
+  - {name: base, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [1, )" +
+                                       std::to_string(base_sectors) + "]}\n",
                                    tol);
   expect_sane(r);
-  const LD ratio = 1 / std::sqrt(5.0L);  // R/ℓ, ℓ = √(1 + 2²)
+  const LD ratio = 1 / slant;
   expect_surface(r, 0, 1, ratio, tol);
+  for (int64_t i = 6; i < 6 + base_sectors; ++i) expect_patch_to_surface(r, i, 0, 1, tol);
+  return {r, ratio};
+}
+
+// The cone of height 2, which also sees itself with the rest, 1 − R/ℓ.
+TEST_P(HardPairs, InsideAConeWithItsBase) {
+  const double tol = GetParam();
+  const auto [r, ratio] = expect_cone_over_its_base("2", 2, std::sqrt(5.0L), tol);  // ℓ = √(1 + 2²)
   expect_surface(r, 0, 0, 1 - ratio, tol);
-  for (int64_t i = 6; i < 8; ++i) expect_patch_to_surface(r, i, 0, 1, tol);
 }
 
 // Coaxial cylinders (radii 0.5 and 1, height 2) on [2, 2] grids: the inner
@@ -197,16 +206,7 @@ surfaces:
 // and 18 agreed there while the rows were 1.3e-7 off at tol 1e-7 (estimate
 // 2.9e-8). At 1e-7 only: 18 s (1e-8: 23 s; docs/accuracy.md).
 TEST(HardPairsFlat, InsideANearlyFlatConeWithItsBase) {
-  const double tol = 1e-7;
-  const ViewFactorResult r = solve(R"(
-surfaces:
-  - {name: cone, type: cone, center: [0, 0, 0], axis: [0, 0, 1], height: 0.001, base_radius: 1, top_radius: 0, flip: true, patches: [2, 3]}
-  - {name: base, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, patches: [1, 3]}
-)",
-                                   tol);
-  expect_sane(r);
-  expect_surface(r, 0, 1, 1 / std::sqrt(1 + 1e-6L), tol);  // R/ℓ, ℓ = √(1 + 0.001²)
-  for (int64_t i = 6; i < 9; ++i) expect_patch_to_surface(r, i, 0, 1, tol);
+  expect_cone_over_its_base("0.001", 3, std::sqrt(1 + 1e-6L), 1e-7);  // ℓ = √(1 + 0.001²)
 }
 
 // A frustum closed by both end disks: bottom → top is the coaxial-disk
