@@ -216,26 +216,22 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   // Raw row sums and their error estimates, from S without forming F.
   std::vector<double> row = row_sums(S);
   std::vector<double> s_sums = row;  // Σ_j S_ij: closure scaling's first product
-  // One pass over the estimates: their row sums, the worst one, and the
+  // One pass over the estimates: their row sums and each row's worst. The
   // surface pairs with an entry above its budget (before dropping adds to
-  // them; above what the store's rounding up can make of an estimate within it).
-  // Per thread: the worst estimate and the hard surface pairs (a max and a
-  // set union: the same whichever thread saw which entry).
-  const int threads = omp_get_max_threads();
-  std::vector<double> worst(static_cast<size_t>(threads), 0.0);
-  std::vector<std::set<std::pair<int, int>>> hard(static_cast<size_t>(threads));
-  std::vector<double> err_row = store.error_row_sums([&](int thread, int64_t i, int64_t j, double e) {
-    const size_t t = size_t(thread);
-    const double a = std::min(area[i], area[j]);
-    worst[t] = std::max(worst[t], e / a);
-    if (s.order == 0 && e > 0.25 * s.tolerance * a * Store::kStoredAbove)
-      hard[t].insert({layout.patches[i].surface, layout.patches[j].surface});
-  });
+  // them; above what the store's rounding up can make of an estimate
+  // within it) are then looked for only in rows whose worst is above it.
+  ErrorRows err = store.error_rows(area);
+  std::vector<double> err_row = std::move(err.sums);
+  const double budget = 0.25 * s.tolerance * Store::kStoredAbove;  // per unit min(A_i, A_j)
   std::set<std::pair<int, int>> hard_pairs;
   double max_error = 0.0;
-  for (int t = 0; t < threads; ++t) {
-    max_error = std::max(max_error, worst[size_t(t)]);
-    hard_pairs.insert(hard[size_t(t)].begin(), hard[size_t(t)].end());
+  for (int64_t i = 0; i < n; ++i) {
+    max_error = std::max(max_error, err.worst[size_t(i)]);
+    if (s.order == 0 && err.worst[size_t(i)] > budget)
+      store.for_each_upper_error_in_row(i, [&](int64_t, int64_t j, double e) {
+        if (e > budget * std::min(area[i], area[j]))
+          hard_pairs.insert({layout.patches[i].surface, layout.patches[j].surface});
+      });
   }
   int worst_raw = -1;
   double raw_max = 0.0;

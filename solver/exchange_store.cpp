@@ -38,6 +38,37 @@ void DenseExchange::add_error(int64_t i, int64_t j, double e) {
   x = encode_estimate(decode_estimate(x) + e);
 }
 
+ErrorRows DenseExchange::error_rows(const std::vector<double>& area) const {
+  // Blocks of about equal triangle area; each sums its rows' mirrored
+  // entries into its own column partials, added in block order at the end.
+  // err / min(A_i, A_j) = err · max(1/A_i, 1/A_j): no division per entry.
+  const auto start = triangle_row_blocks(n_);
+  std::vector<double> inverse(static_cast<size_t>(n_));
+  for (int64_t j = 0; j < n_; ++j) inverse[size_t(j)] = 1.0 / area[size_t(j)];
+  ErrorRows out{std::vector<double>(size_t(n_), 0.0), std::vector<double>(size_t(n_), 0.0)};
+  std::vector<double> part(size_t(kTriangleBlocks) * size_t(n_), 0.0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int b = 0; b < kTriangleBlocks; ++b) {
+    double* col = part.data() + size_t(b) * size_t(n_);
+    for (int64_t r = start[b]; r < start[b + 1]; ++r) {
+      const EstimateCode* row = err_.get() + index(r, r);
+      const double own_inverse = inverse[size_t(r)];
+      double s = decode_estimate(row[0]), worst = s * own_inverse;
+#pragma omp simd reduction(+ : s) reduction(max : worst)
+      for (int64_t j = r + 1; j < n_; ++j) {
+        const double e = decode_estimate(row[j - r]);
+        s += e;
+        col[j] += e;
+        worst = std::max(worst, e * std::max(own_inverse, inverse[size_t(j)]));
+      }
+      out.sums[size_t(r)] = s;
+      out.worst[size_t(r)] = worst;
+    }
+  }
+  add_block_partials(part, n_, out.sums.data());
+  return out;
+}
+
 RowSource DenseExchange::error_view_factors(const std::vector<double>& area, const PackedViewFactors& F,
                                              double widen) const {
   RowSource src;
@@ -56,6 +87,17 @@ UpperRowSink SparseExchange::sink() {
   return [this](int64_t i, std::span<const UpperEntry> upper) {
     rows_[i].assign(upper.begin(), upper.end());
   };
+}
+
+ErrorRows SparseExchange::error_rows(const std::vector<double>& area) const {
+  const size_t n = size_t(E_.rows());
+  ErrorRows out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  for_each_upper_error([&](int64_t i, int64_t j, double e) {
+    out.sums[size_t(i)] += e;
+    if (j != i) out.sums[size_t(j)] += e;
+    out.worst[size_t(i)] = std::max(out.worst[size_t(i)], e / std::min(area[size_t(i)], area[size_t(j)]));
+  });
+  return out;
 }
 
 void SparseExchange::finish_assembly() {

@@ -25,6 +25,12 @@
 
 namespace vfs {
 
+// What finish() needs of the estimates, row by row (i = 0 … N − 1).
+struct ErrorRows {
+  std::vector<double> sums;   // Σ_j err S_ij over the whole row
+  std::vector<double> worst;  // max over j ≥ i of err S_ij / min(A_i, A_j)
+};
+
 class DenseExchange {
  public:
   using Matrix = PackedSymmetric;
@@ -36,11 +42,12 @@ class DenseExchange {
   Matrix& exchange() { return S_; }
   // f(i, j, err S_ij) for every i <= j with a non-zero estimate.
   template <class Fn> void for_each_upper_error(Fn&& f) const;
-  // The same, f(thread, i, j, e) called from several threads at once (fixed
-  // blocks of rows over threads; `thread` is the caller's OpenMP thread
-  // number, for per-thread results), returning Σ_j err S_ij over each whole row (the mirror
-  // included), summed in the same order for any thread count.
-  template <class Fn> std::vector<double> error_row_sums(Fn&& f) const;
+  // f(i, j, e) for row i's upper entries with a non-zero estimate.
+  template <class Fn> void for_each_upper_error_in_row(int64_t i, Fn&& f) const;
+  // Per row, Σ_j err S_ij (the mirror included) and the worst upper entry's
+  // err S_ij / min(A_i, A_j); one vectorised pass in fixed row blocks, so
+  // the sums are the same for any thread count.
+  ErrorRows error_rows(const std::vector<double>& area) const;
   void add_error(int64_t i, int64_t j, double e);  // i <= j
   // The estimates of F_ij = S_ij / A_i, for the result (row by row).
   // `F` and `widen`: closure scaled F to F by at most `widen` × F_ij (from
@@ -67,7 +74,8 @@ class SparseExchange {
   void finish_assembly();
   Matrix& exchange() { return S_; }
   template <class Fn> void for_each_upper_error(Fn&& f) const;
-  template <class Fn> std::vector<double> error_row_sums(Fn&& f) const;  // serially here
+  template <class Fn> void for_each_upper_error_in_row(int64_t i, Fn&& f) const;
+  ErrorRows error_rows(const std::vector<double>& area) const;  // serially here
   void add_error(int64_t i, int64_t j, double e);
   // The same widening, from F as exchange() holds it after closure.
   SparseRowMatrix error_view_factors(const std::vector<double>& area, double widen) const;
@@ -83,56 +91,25 @@ class SparseExchange {
 
 template <class Fn>
 void DenseExchange::for_each_upper_error(Fn&& f) const {
-  for (int64_t i = 0; i < n_; ++i) {
-    const EstimateCode* row = err_.get() + index(i, i);
-    for (int64_t j = i; j < n_; ++j)
-      if (row[j - i] != 0) f(i, j, decode_estimate(row[j - i]));
-  }
+  for (int64_t i = 0; i < n_; ++i) for_each_upper_error_in_row(i, f);
 }
 
 template <class Fn>
-std::vector<double> DenseExchange::error_row_sums(Fn&& f) const {
-  // Blocks of about equal triangle area; each sums its rows' mirrored
-  // entries into its own column partials, added in block order at the end.
-  const auto start = triangle_row_blocks(n_);
-  std::vector<double> own(size_t(n_), 0.0), part(size_t(kTriangleBlocks) * size_t(n_), 0.0);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int b = 0; b < kTriangleBlocks; ++b) {
-    const int thread = omp_get_thread_num();
-    double* col = part.data() + size_t(b) * size_t(n_);
-    for (int64_t r = start[b]; r < start[b + 1]; ++r) {
-      const EstimateCode* row = err_.get() + index(r, r);
-      double s = 0.0;
-      for (int64_t j = r; j < n_; ++j) {
-        if (row[j - r] == 0) continue;
-        const double e = decode_estimate(row[j - r]);
-        s += e;
-        if (j != r) col[j] += e;
-        f(thread, r, j, e);
-      }
-      own[size_t(r)] = s;
-    }
-  }
-  add_block_partials(part, n_, own.data());
-  return own;
+void DenseExchange::for_each_upper_error_in_row(int64_t i, Fn&& f) const {
+  const EstimateCode* row = err_.get() + index(i, i);
+  for (int64_t j = i; j < n_; ++j)
+    if (row[j - i] != 0) f(i, j, decode_estimate(row[j - i]));
 }
 
 template <class Fn>
-std::vector<double> SparseExchange::error_row_sums(Fn&& f) const {
-  std::vector<double> sums(size_t(E_.rows()), 0.0);
-  for_each_upper_error([&](int64_t i, int64_t j, double e) {
-    sums[size_t(i)] += e;
-    if (j != i) sums[size_t(j)] += e;
-    f(0, i, j, e);
-  });
-  return sums;
+void SparseExchange::for_each_upper_error_in_row(int64_t i, Fn&& f) const {
+  for (SparseRowMatrix::InnerIterator it(E_, i); it; ++it)
+    if (it.col() >= i && it.value() != 0.0) f(i, int64_t(it.col()), it.value());
 }
 
 template <class Fn>
 void SparseExchange::for_each_upper_error(Fn&& f) const {
-  for (int64_t i = 0; i < E_.rows(); ++i)
-    for (SparseRowMatrix::InnerIterator it(E_, i); it; ++it)
-      if (it.col() >= i && it.value() != 0.0) f(i, int64_t(it.col()), it.value());
+  for (int64_t i = 0; i < E_.rows(); ++i) for_each_upper_error_in_row(i, f);
 }
 
 }  // namespace vfs
