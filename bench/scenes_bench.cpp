@@ -54,6 +54,7 @@ double peak_mib() {
 
 // Peak resident memory when compute_view_factors returned (before the write).
 double compute_peak_mib = 0;
+vfs::ComputeReport last_report;  // of the last timed() run: its phase times
 
 std::string cube_scene(int n, double tol) {
   struct Face { const char *name, *origin, *u, *v; };
@@ -85,6 +86,8 @@ void print_common(const std::string& scene, const ViewFactorResult& r, double wa
   fmt::print("  settings: tol {:g}, enforce {}, storage {}\n", r.tolerance, r.enforce,
              r.sparse ? "sparse" : "dense");
   fmt::print("  compute wall {:.3f} s, cpu {:.3f} s; HDF5 write {:.3f} s\n", wall, cpu, write_s);
+  fmt::print("  of the compute: assembly {:.3f} s, estimates + enclosure rules + residuals {:.3f} s\n",
+             last_report.assembly_seconds, last_report.finish_seconds);
   const double dense_mib = 8.0 * double(n) * double(n) / (1024.0 * 1024.0);
   fmt::print("  peak memory {:.1f} MiB (dense matrix would be {:.1f} MiB: {:.2f} x)\n", peak_mib(),
              dense_mib, peak_mib() / dense_mib);
@@ -106,7 +109,7 @@ ViewFactorResult timed(const vfs::Scene& scene, int threads, const vfs::SolverSe
   configure(opt);
   const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
-  ViewFactorResult r = vfs::compute_view_factors(scene, opt);
+  ViewFactorResult r = vfs::compute_view_factors(scene, opt, &last_report);
   wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cpu = cpu_seconds() - c0;
   compute_peak_mib = peak_mib();

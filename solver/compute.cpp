@@ -391,19 +391,28 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
   const AssemblyOptions assembly{s.tolerance, s.order, options.progress, options.cancel,
                                  occluders ? &*occluders : nullptr};
 
+  const auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  auto run = [&](auto& store) {
+    const auto a0 = std::chrono::steady_clock::now();
+    const AssemblyCounts counts = assemble(scene, layout, assembly, store.sink());
+    store.finish_assembly();
+    rep.assembly_seconds = since(a0);
+    const auto f0 = std::chrono::steady_clock::now();
+    ViewFactorResult out = finish(scene, layout, area, counts, store, options, rep);
+    rep.finish_seconds = since(f0);
+    return out;
+  };
   ViewFactorResult r;
   if (s.storage == Storage::sparse) {
     SparseExchange store(n);
-    const AssemblyCounts counts = assemble(scene, layout, assembly, store.sink());
-    store.finish_assembly();
-    r = finish(scene, layout, area, counts, store, options, rep);
+    r = run(store);
   } else {
     DenseExchange store(n);
-    const AssemblyCounts counts = assemble(scene, layout, assembly, store.sink());
-    store.finish_assembly();
-    r = finish(scene, layout, area, counts, store, options, rep);
+    r = run(store);
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = since(t0);
   if (report) *report = rep;
   return r;
 }

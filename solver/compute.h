@@ -58,6 +58,9 @@ struct ComputeReport {
   // (name, front row sum, back estimate): likely a missing or wrong `flip`.
   struct Flip { std::string name; double front, back; };
   std::vector<Flip> flip_suspects;
+  // Wall time of the assembly (every pair integrated) and of the rest
+  // (estimates, enclosure rules, residuals, surface factors), for benchmarks.
+  double assembly_seconds = 0.0, finish_seconds = 0.0;
 };
 
 ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& options,
