@@ -12,10 +12,14 @@ namespace vfs {
 
 namespace {
 
-// Wall time of one unordered pair on one thread at the default tolerance,
-// measured on the seed scenes (2-core CI machine, 2026-12-13). Hard pairs and
-// tight tolerances cost more, far-apart pairs less: a rough figure.
-constexpr double kSecondsPerPair = 20e-6;
+// CPU time of one unordered pair at 1e-6 on this project's 2-core machine
+// (docs/performance.md): the closed cube with 40 × 40 patches a face, 46 M
+// pairs of planar patches, 2.2 s (48 ns a pair); the inside of a closed
+// cylinder, 75 M pairs with curved ones, 288 s (3.8 µs a pair). Scenes of
+// few patches cost more a pair (their pairs are near ones), tight
+// tolerances too: a rough figure for large scenes, not a promise.
+constexpr double kSecondsPerPlanarPair = 50e-9;
+constexpr double kSecondsPerCurvedPair = 4e-6;
 // Per patch besides the matrices: the patch itself, its region, row sums.
 constexpr double kBytesPerPatch = double(sizeof(Patch)) + 256.0;
 
@@ -36,7 +40,14 @@ ResourceEstimate estimate_resources(const Scene& scene, int threads, bool sparse
   const double n = double(e.patches);
   e.pairs = n * (n + 1) / 2;
   e.bytes = (sparse ? 0.0 : dense_matrices_at_peak(n) * 8.0 * n * n) + kBytesPerPatch * n;
-  e.seconds = e.pairs * kSecondsPerPair / std::max(threads, 1);
+  // Pairs with a curved patch: those of the curved patches with every patch.
+  double curved = 0;
+  for (const Surface& s : scene.surfaces)
+    for (const auto& piece : s.pieces)
+      if (!piece->planar() && !s.blocker) curved += double(s.nu) * double(s.nv);
+  const double curved_pairs = std::min(e.pairs, curved * n);
+  e.seconds = (curved_pairs * kSecondsPerCurvedPair + (e.pairs - curved_pairs) * kSecondsPerPlanarPair) /
+              std::max(threads, 1);
   return e;
 }
 

@@ -93,3 +93,38 @@ TEST(AvailableMemory, KnownOnLinuxAndCappedByTheEnvironment) {
 }
 
 }  // namespace
+
+// The time note's model against runs measured on the 2-core machine
+// (docs/performance.md, 1e-6): the cube with 40 × 40 patches a face (planar
+// pairs, 2.2 s of CPU) prints no note (under a minute); the inside of a closed
+// cylinder with 12 288 patches (288 s of CPU on 2 threads) is estimated
+// within a factor of 3 of that.
+TEST(ResourceTime, PlanarAndCurvedScenesAreEstimatedNearWhatTheyCost) {
+  std::string cube = "surfaces:\n";
+  const char* faces[] = {"{origin: [0, 0, 0], u: [0, 1, 0], v: [1, 0, 0]",
+                         "{origin: [0, 0, 1], u: [1, 0, 0], v: [0, 1, 0]",
+                         "{origin: [0, 0, 0], u: [1, 0, 0], v: [0, 0, 1]",
+                         "{origin: [0, 1, 0], u: [0, 0, 1], v: [1, 0, 0]",
+                         "{origin: [0, 0, 0], u: [0, 0, 1], v: [0, 1, 0]",
+                         "{origin: [1, 0, 0], u: [0, 1, 0], v: [0, 0, 1]"};
+  for (int k = 0; k < 6; ++k)
+    cube += "  - " + std::string(faces[k]) + ", name: f" + std::to_string(k) +
+            ", type: rectangle, patches: [40, 40]}\n";
+  const vfs::ResourceEstimate c = vfs::estimate_resources(vfs::parse_scene(cube, "cube.yaml"), 2);
+  EXPECT_EQ(c.patches, 9600);
+  EXPECT_LT(c.seconds, 60.0);
+  EXPECT_GT(c.seconds, 2.2 / 2 / 3);
+
+  const std::string cylinder =
+      "surfaces:\n"
+      "  - {name: wall, type: cylinder, center: [0, 0, 0], axis: [0, 0, 1], radius: 1, height: 2,"
+      " flip: true, patches: [64, 128]}\n"
+      "  - {name: bottom, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1,"
+      " patches: [16, 128]}\n"
+      "  - {name: top, type: disk, center: [0, 0, 2], normal: [0, 0, -1], radius: 1,"
+      " patches: [16, 128]}\n";
+  const vfs::ResourceEstimate y = vfs::estimate_resources(vfs::parse_scene(cylinder, "cyl.yaml"), 2);
+  EXPECT_EQ(y.patches, 12288);
+  EXPECT_GT(y.seconds, 288.0 / 2 / 3);
+  EXPECT_LT(y.seconds, 288.0 / 2 * 3);
+}
