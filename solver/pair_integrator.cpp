@@ -537,8 +537,13 @@ struct Recursion {
     // algebraic and uneven: orders 5 and 7 agreed to 1e-9 on a cell 7e-7
     // off (coaxial cylinders at × 2, 1e-6). Two orders can agree by
     // accident, three hardly: the next order too, and the larger of the
-    // two differences.
-    if (kinked && (kind == Inner::facing_part || kind == Inner::cut_facing_part)) {
+    // two differences. The same for every kinked cell: a sphere piece whose
+    // silhouette circle grazes a box edge or crosses a corner inside the
+    // cell (F ~ x₊^(5/2), x₊³) had orders 12 and 14 agree to 3.9e-9 on a
+    // cell 4.7e-8 off, orders 14 and 16 3.0e-8 apart (sphere in a cube at
+    // × 2, 1e-6; tests/test_certified_entries.cpp), and a clipped sphere's
+    // case change is a kink of the same kind.
+    if (kinked) {
       const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations);
       diff = std::max(diff, std::abs(higher - hi));
       e.value = higher;
