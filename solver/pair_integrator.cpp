@@ -492,9 +492,11 @@ struct Recursion {
     // whose contact is a corner of four patches: rows 6.5e-7 off, estimates
     // 5.6e-7): it is widened as for a kink.
     bool at_contact = false;
+    bool clear_of_ball = false;  // the cell's gap to the ball at least a quarter of its size
     if (kind == Inner::sphere_piece) {
       const BallClearance clear = ball_clearance(outer, inner.shape->enclosing_body());
       const double g = clear.gap;
+      clear_of_ball = clear.known && g >= 0.25 * std::max(outer.len_u, outer.len_v);
       const Vec3 foot = clear.foot;
       const Vec3 off = (outer.aabb.lo - foot).cwiseMax(foot - outer.aabb.hi).cwiseMax(0.0);
       at_contact = clear.known && g <= 0 && off.norm() <= 1e-12 * (1 + foot.norm());
@@ -537,13 +539,18 @@ struct Recursion {
     // algebraic and uneven: orders 5 and 7 agreed to 1e-9 on a cell 7e-7
     // off (coaxial cylinders at × 2, 1e-6). Two orders can agree by
     // accident, three hardly: the next order too, and the larger of the
-    // two differences. The same for every kinked cell: a sphere piece whose
+    // two differences. The same for a kinked sphere-piece cell, whose
     // silhouette circle grazes a box edge or crosses a corner inside the
-    // cell (F ~ x₊^(5/2), x₊³) had orders 12 and 14 agree to 3.9e-9 on a
+    // cell (F ~ x₊^(5/2), x₊³): orders 12 and 14 agreed to 3.9e-9 on a
     // cell 4.7e-8 off, orders 14 and 16 3.0e-8 apart (sphere in a cube at
-    // × 2, 1e-6; tests/test_certified_entries.cpp), and a clipped sphere's
-    // case change is a kink of the same kind.
-    if (kinked) {
+    // × 2, 1e-6; tests/test_certified_entries.cpp). Only for cells clear of
+    // the ball by a quarter of their size, whose kinks are those box-edge
+    // ones: cells near a touching sphere see the layout change all over
+    // (the silhouette circle shrinks to the contact), and there the third
+    // order kept the graded cells from converging (a sphere on a disk with
+    // patch grids at 1e-8 hit the work cap, rows 1.3e-4 off).
+    const bool facing = kind == Inner::facing_part || kind == Inner::cut_facing_part;
+    if (kinked && (facing || (kind == Inner::sphere_piece && clear_of_ball))) {
       const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations);
       diff = std::max(diff, std::abs(higher - hi));
       e.value = higher;
