@@ -1,5 +1,6 @@
-// Per-entry check of validation/cases/sphere_to_cube_face.yaml with every
-// grid × N (docs/accuracy.md, "acc-8"): each sphere-patch ↔ face-patch
+// Per-entry check of validation/cases/sphere_to_cube_face.yaml (or, with
+// CASE = square, sphere_to_square_centered_seed.yaml) with every grid × N
+// (docs/accuracy.md, "acc-8"): each sphere-patch ↔ face-patch
 // entry against the long-double reference of
 // tests/sphere_patch_polygon_reference.h (the reverse entries by
 // reciprocity with exact areas); prints the entries whose error is above
@@ -8,7 +9,9 @@
 //   g++ -O2 -std=c++20 -fopenmp -I. -I/usr/include/eigen3 -I/usr/include/hdf5/serial \
 //     -DVFSOLVE_VALIDATION_DIR='"validation"' bench/sphere_cube_entries.cpp build/libvfsolve_core.a -lyaml-cpp -lfmt \
 //     -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 -ltinyobjloader_double -o /tmp/sphere_cube_entries
-//   /tmp/sphere_cube_entries N TOL [REFERENCE_TOL=1e-11] [FRAC=1]
+//   /tmp/sphere_cube_entries N TOL [REFERENCE_TOL=1e-11] [FRAC=1] [CASE=cube|square]
+// (from the source folder; the rows' check against 1 means something only
+// for the cube, an enclosure).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,32 +33,41 @@ int main(int argc, char** argv) {
   const double tol = std::atof(argv[2]);
   const LD ref_tol = argc > 3 ? std::strtold(argv[3], nullptr) : 1e-11L;
   const double frac = argc > 4 ? std::atof(argv[4]) : 1.0;
-  Scene scene = load_scene(VFSOLVE_VALIDATION_DIR "/cases/sphere_to_cube_face.yaml");
+  const bool square = argc > 5 && std::string(argv[5]) == "square";
+  Scene scene = load_scene(std::string(VFSOLVE_VALIDATION_DIR) +
+                           (square ? "/cases/sphere_to_square_centered_seed.yaml" : "/cases/sphere_to_cube_face.yaml"));
   for (Surface& s : scene.surfaces) s.nu *= N, s.nv *= N;
   ComputeOptions opt;
   opt.solver.tolerance = tol;
   opt.solver.enforce = Enforce::none;
   opt.threads = 1;
   const ViewFactorResult r = compute_view_factors(scene, opt);
-  // The case file's numbers, as in tests/test_certified_entries.cpp.
-  const LD pi = std::numbers::pi_v<LD>, R = 0.5L;
-  const LDv c = {-0.08L, 3.192L, -2.144L}, axis = {0.8L, 0.48L, -0.36L}, e1 = {-0.36L, 0.864L, 0.352L};
+  // The case files' numbers (the cube's as in tests/test_certified_entries.cpp;
+  // the square's sphere has the default frame, axis z and e1 x).
+  const LD pi = std::numbers::pi_v<LD>, R = square ? 1.0L : 0.5L;
+  const LDv c = square ? LDv{0, 0, 6} : LDv{-0.08L, 3.192L, -2.144L};
+  const LDv axis = square ? LDv{0, 0, 1} : LDv{0.8L, 0.48L, -0.36L};
+  const LDv e1 = square ? LDv{1, 0, 0} : LDv{-0.36L, 0.864L, 0.352L};
   const LDv e2 = reference::cross(axis, e1);
   struct Face { LDv o, u, v; };
-  const Face faces[6] = {{{-1, 2, -3}, {-0.72L, 1.728L, 0.704L}, {0.96L, -0.304L, 1.728L}},
+  const Face cube[6] = {{{-1, 2, -3}, {-0.72L, 1.728L, 0.704L}, {0.96L, -0.304L, 1.728L}},
                          {{0.6L, 2.96L, -3.72L}, {0.96L, -0.304L, 1.728L}, {-0.72L, 1.728L, 0.704L}},
                          {{-1, 2, -3}, {0.96L, -0.304L, 1.728L}, {1.6L, 0.96L, -0.72L}},
                          {{-1.72L, 3.728L, -2.296L}, {1.6L, 0.96L, -0.72L}, {0.96L, -0.304L, 1.728L}},
                          {{-1, 2, -3}, {1.6L, 0.96L, -0.72L}, {-0.72L, 1.728L, 0.704L}},
                          {{-0.04L, 1.696L, -1.272L}, {-0.72L, 1.728L, 0.704L}, {1.6L, 0.96L, -0.72L}}};
+  const Face plate[1] = {{{-3, -3, 0}, {6, 0, 0}, {0, 6, 0}}};
+  const Face* faces = square ? plate : cube;
+  const int nfaces = square ? 1 : 6;
+  const LD face_area = square ? 36 : 4;
   int over = 0;
   double worst_err = 0, worst_ratio = 0, worst_row = 0;
   for (int sp = 0; sp < N * N; ++sp) {
     const int i = sp % N, j = sp / N;
     const LD t0 = pi * i / N, t1 = pi * (i + 1) / N, p0 = 2 * pi * j / N, p1 = 2 * pi * (j + 1) / N;
-    const LD As = R * R * (p1 - p0) * (std::cos(t0) - std::cos(t1)), Af = 4.0L / (N * N);
+    const LD As = R * R * (p1 - p0) * (std::cos(t0) - std::cos(t1)), Af = face_area / (N * N);
     LD row = 0;
-    for (int f = 0; f < 6; ++f)
+    for (int f = 0; f < nfaces; ++f)
       for (int k = 0; k < N * N; ++k) {
         const LD s0 = LD(k % N) / N, s1 = LD(k % N + 1) / N, q0 = LD(k / N) / N, q1 = LD(k / N + 1) / N;
         const auto at = [&](LD s, LD q) {
@@ -82,5 +94,5 @@ int main(int argc, char** argv) {
   }
   std::printf("x %d, tol %g: %d of %d entries above their estimate, worst error %.3g, worst error/estimate %.3g "
               "(reference rows off 1 by at most %.2g)\n",
-              N, tol, over, 12 * N * N * N * N, worst_err, worst_ratio, worst_row);
+              N, tol, over, 2 * nfaces * N * N * N * N, worst_err, worst_ratio, worst_row);
 }
