@@ -48,10 +48,14 @@ std::string in_packed(const char* name, const PackedViewFactors& F, Label label)
   bool finite = true;
 #pragma omp parallel for schedule(dynamic, 64) reduction(&& : finite)
   for (int64_t i = 0; i < n; ++i) {
-    const double* row = F.upper() + packed_base(n, i);
     bool ok = true;
-    for (int64_t j = i; j < n; ++j)
-      ok &= std::isfinite(F.from_exchange(i, j, row[j])) & std::isfinite(F.from_exchange(j, i, row[j]));
+    F.with_upper([&](const auto* upper) {
+      const auto* row = upper + packed_base(n, i);
+      for (int64_t j = i; j < n; ++j) {
+        const double v = row[j];
+        ok &= std::isfinite(F.from_exchange(i, j, v)) & std::isfinite(F.from_exchange(j, i, v));
+      }
+    });
     finite = finite && ok;
   }
   if (finite) return "";

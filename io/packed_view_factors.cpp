@@ -12,6 +12,14 @@ PackedViewFactors::PackedViewFactors(int64_t n, std::shared_ptr<const double[]> 
   for (size_t i = 0; i < area.size(); ++i) inv_[i] = 1.0 / area[i];
 }
 
+PackedViewFactors::PackedViewFactors(int64_t n, std::shared_ptr<const float[]> upper,
+                                     std::vector<double> d, const std::vector<double>& area)
+    : n_(n), single_(std::move(upper)), d_(std::move(d)), inv_(area.size()) {
+  if (int64_t(d_.size()) != n || int64_t(area.size()) != n || (n > 0 && !single_))
+    throw std::invalid_argument("PackedViewFactors: sizes do not match N");
+  for (size_t i = 0; i < area.size(); ++i) inv_[i] = 1.0 / area[i];
+}
+
 Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> PackedViewFactors::dense() const {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> F(n_, n_);
   if (n_ > 0) rows(0, n_, F.data());

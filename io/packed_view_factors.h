@@ -5,7 +5,9 @@
 //   F_ij = S_ij (d_i d_j) / A_i,
 // formed where they are read (the writer, row block by row block). This
 // halves the memory a large result holds, and the pass that mirrored S and
-// the one that turned it into F in place are gone.
+// the one that turned it into F in place are gone. S is held as the store
+// kept it, double or float (solver/packed_symmetric.h); F is formed in
+// double from the stored value either way.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -22,22 +24,34 @@ class PackedViewFactors {
   // `upper`: packed_size(n) values; d and area n each (d all 1: no scaling).
   PackedViewFactors(int64_t n, std::shared_ptr<const double[]> upper, std::vector<double> d,
                     const std::vector<double>& area);
+  PackedViewFactors(int64_t n, std::shared_ptr<const float[]> upper, std::vector<double> d,
+                    const std::vector<double>& area);
 
   int64_t size() const { return n_; }  // N (0: none)
+  // fn(upper) with the packed S as stored (const double* or const float*):
+  // passes over it are written once, for either element type.
+  template <class Fn>
+  decltype(auto) with_upper(Fn&& fn) const {
+    return single_ ? fn(static_cast<const float*>(single_.get())) : fn(static_cast<const double*>(s_.get()));
+  }
   explicit operator bool() const { return n_ > 0; }
 
   double operator()(int64_t i, int64_t j) const {
-    return i <= j ? value(i, j, packed_base(n_, i) + j) : value(i, j, packed_base(n_, j) + i);
+    return with_upper([&](const auto* s) {
+      return from_exchange(i, j, double(i <= j ? s[packed_base(n_, i) + j] : s[packed_base(n_, j) + i]));
+    });
   }
   // Rows [i0, i1) into out, n values a row.
   void rows(int64_t i0, int64_t i1, double* out) const {
-    expand_packed_rows(n_, i0, i1, out, s_.get(),
-                       [this](int64_t i, int64_t j, int64_t k) { return value(i, j, k); });
+    with_upper([&](const auto* s) {
+      expand_packed_rows(n_, i0, i1, out, s,
+                         [&](int64_t i, int64_t j, int64_t k) { return from_exchange(i, j, double(s[k])); });
+    });
   }
   // The whole matrix (small scenes; N² doubles).
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dense() const;
 
-  const double* upper() const { return s_.get(); }
+  bool single_precision() const { return bool(single_); }  // S held as float
   const std::vector<double>& scaling() const { return d_; }  // d (all 1: no scaling)
   // F_ij from the stored S_ij = v. The same expression, in the same order,
   // as the in-place S → F pass it replaces (closure: v (d_i d_j) / A_i;
@@ -47,9 +61,9 @@ class PackedViewFactors {
   }
 
  private:
-  double value(int64_t i, int64_t j, int64_t k) const { return from_exchange(i, j, s_[k]); }
   int64_t n_ = 0;
-  std::shared_ptr<const double[]> s_;
+  std::shared_ptr<const double[]> s_;  // one of these two holds S
+  std::shared_ptr<const float[]> single_;
   std::vector<double> d_, inv_;  // inv_ = 1 / A
 };
 

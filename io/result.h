@@ -87,6 +87,10 @@ struct ViewFactorResult {
   double raw_max_closure_error = 0;
   int64_t closure_iterations = 0;
   double closure_max_relative_change = 0;
+  // Bits per value in which the solver held the exchange areas F was formed
+  // from: 64, or 32 for dense runs whose tolerance leaves room for float's
+  // rounding (which the estimates then include). F is written float64 either way.
+  int64_t exchange_precision_bits = 64;
   // --drop X: factors below X removed (symmetrically in A_i F_ij) before
   // closure; how many entries and the largest one removed.
   double drop_threshold = 0;

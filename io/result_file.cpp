@@ -462,6 +462,7 @@ class Writer {
       attr_f64(v, "raw_max_closure_error", r.raw_max_closure_error);
       attr_i64(v, "closure_iterations", r.closure_iterations);
       attr_f64(v, "closure_max_relative_change", r.closure_max_relative_change);
+      attr_i64(v, "exchange_precision_bits", r.exchange_precision_bits);
 
       f64(f, "surface_view_factors", "/surface_view_factors", r.surface_view_factors.data(),
           {S, S}, S > kDenseChunkThreshold);
@@ -886,6 +887,8 @@ void read_view_factor_attributes(const Reader& rd, hid_t obj, const std::string&
   r.closure_iterations = rd.attr_i64(obj, "closure_iterations", owner, d.closure_iterations);
   r.closure_max_relative_change =
       rd.attr_f64(obj, "closure_max_relative_change", owner, d.closure_max_relative_change);
+  r.exchange_precision_bits =
+      rd.attr_i64(obj, "exchange_precision_bits", owner, d.exchange_precision_bits);
 }
 
 // A CSR group (SPEC §3) into a dense [N, N] matrix; returns the open group.

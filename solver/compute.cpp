@@ -127,24 +127,26 @@ void add_surface_exchange(const PackedViewFactors& F, const PatchLayout& layout,
   const double* d = F.scaling().data();
   const auto start = triangle_row_blocks(n);
   std::vector<RowMatrix> part(kTriangleBlocks, RowMatrix::Zero(S, S));
+  F.with_upper([&](const auto* upper) {
 #pragma omp parallel for schedule(dynamic, 1)
   for (int b = 0; b < kTriangleBlocks; ++b) {
     RowMatrix& p = part[size_t(b)];
     for (int64_t i = start[b]; i < start[b + 1]; ++i) {
-      const double* row = F.upper() + packed_base(n, i);  // row[j], j >= i
+      const auto* row = upper + packed_base(n, i);  // row[j], j >= i (double or float)
       const int k = layout.patches[i].surface;
-      p(k, k) += d[i] * row[i] * d[i];
+      p(k, k) += d[i] * double(row[i]) * d[i];
       for (int t = 0; t < S; ++t) {
         const int64_t j0 = std::max(int64_t(layout.first_patch[t]), i + 1);
         const int64_t j1 = layout.first_patch[t] + layout.patch_count[t];
         if (j0 >= j1) continue;
         double s = 0.0;
-        for (int64_t j = j0; j < j1; ++j) s += row[j] * d[j];
+        for (int64_t j = j0; j < j1; ++j) s += double(row[j]) * d[j];
         p(k, t) += d[i] * s;
         p(t, k) += d[i] * s;
       }
     }
   }
+  });
   for (const RowMatrix& p : part) out += p;
 }
 
@@ -261,7 +263,7 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   const bool scale = s.enforce == Enforce::closure && enclosure;
   ClosureScaling c;
   auto view_factors = [&]() {
-    if constexpr (std::is_same_v<typename Store::Matrix, PackedSymmetric>) {
+    if constexpr (is_packed_symmetric_v<typename Store::Matrix>) {
       std::vector<double> d(size_t(n), 1.0);
       if (scale) c = closure_scaling(S, area, s_sums, f_sums, d);
       PackedViewFactors packed(n, S.upper, std::move(d), area);
@@ -324,6 +326,7 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   r.raw_max_closure_error = raw_max;
   r.closure_iterations = rep.scaling_iterations;
   r.closure_max_relative_change = rep.scaling_max_relative_change;
+  r.exchange_precision_bits = Store::kStoredRounding == 0.0 ? 64 : 32;
   r.tolerance = s.tolerance;
   r.order = s.order;
   r.enforce = to_string(s.enforce);
@@ -343,7 +346,16 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   // (rel = max |t_i t_j − 1|, t the total scaling): the estimates of F after
   // enforcement include that, as does their maximum (F_ij <= 1).
   const double rel = scale ? c.max_relative_change : 0.0;
-  const double widen = rel > 0 ? (rel < 1 ? rel / (1 - rel) : 1.0) : 0.0;
+  const double closure_widen = rel > 0 ? (rel < 1 ? rel / (1 - rel) : 1.0) : 0.0;
+  // A float store (solver/packed_symmetric.h) rounded each S_ij once, when
+  // it was stored (closure never scales it in place): F_ij, formed from the
+  // stored value, is off the F of the assembled one by at most u' F_ij
+  // (u' = kStoredRounding = u / (1 − u)), and that F is off the raw value
+  // by at most closure_widen times itself ≤ (1 + u') F_ij: in all
+  // (closure_widen + u' (1 + closure_widen)) F_ij. Double stores add
+  // exactly 0: widen is closure's alone, as before.
+  const double storage = Store::kStoredRounding * (1 + closure_widen);
+  const double widen = closure_widen + storage;
   // −1: not estimated (the fixed-order seed method has no estimate).
   r.max_error_estimate = s.order != 0 ? -1.0 : max_error + widen;
   if constexpr (std::is_same_v<typename Store::Matrix, SparseRowMatrix>) {
@@ -367,6 +379,13 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
 }
 
 }  // namespace
+
+bool dense_single_precision(const SolverSettings& s, const std::vector<double>& area) {
+  if (s.order != 0 || !(s.tolerance >= kSingleToleranceFloor)) return false;
+  for (double a : area)
+    if (!(a >= kSingleAreaMin && a <= kSingleAreaMax)) return false;
+  return true;
+}
 
 ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& options,
                                       ComputeReport* report) {
@@ -394,6 +413,11 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
   ViewFactorResult r;
   if (s.storage == Storage::sparse) {
     SparseExchange store(n);
+    const AssemblyCounts counts = assemble(scene, layout, assembly, store.sink());
+    store.finish_assembly();
+    r = finish(scene, layout, area, counts, store, options, rep);
+  } else if (dense_single_precision(s, area)) {
+    DenseExchangeSingle store(n);
     const AssemblyCounts counts = assemble(scene, layout, assembly, store.sink());
     store.finish_assembly();
     r = finish(scene, layout, area, counts, store, options, rep);

@@ -63,4 +63,11 @@ struct ComputeReport {
 ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& options,
                                       ComputeReport* report = nullptr);
 
+// Whether a dense run holds its exchange areas S in float32 rather than
+// double (solver/packed_symmetric.h): the adaptive method (order 0), a
+// tolerance of at least 2^-20 (float's rounding, 2^-24 of F_ij, is then at
+// most tol / 16) and every patch area in [2^-60, 2^60]. The estimates
+// include the rounding; the written F is float64 either way.
+bool dense_single_precision(const SolverSettings& s, const std::vector<double>& area);
+
 }  // namespace vfs

@@ -94,7 +94,8 @@ Eigen::VectorXd times(const M& S, const Eigen::VectorXd& d) {
 // Σ_{j≥i} S_ij x_j and S_ij x_i to every y_j, j > i. Fixed blocks of rows of
 // about equal triangle area go to threads, each with its own column
 // partials, added in block order: the same y for any thread count.
-// `row(r)[j]` is S_rj for j >= r (a full row or a packed one).
+// `row(r)[j]` is S_rj for j >= r (a full row or a packed one, of doubles
+// or floats: each value is taken to double before it is used).
 template <class Row>
 Eigen::VectorXd upper_times(int64_t n, Row&& row_of, const Eigen::VectorXd& x) {
   const auto start = triangle_row_blocks(n);
@@ -105,13 +106,14 @@ Eigen::VectorXd upper_times(int64_t n, Row&& row_of, const Eigen::VectorXd& x) {
   for (int b = 0; b < kTriangleBlocks; ++b) {
     double* __restrict col = part.data() + size_t(b) * size_t(n);
     for (int64_t r = start[b]; r < start[b + 1]; ++r) {
-      const double* __restrict row = row_of(r);
+      const auto* __restrict row = row_of(r);
       const double xr = xs[r];
-      double s = row[r] * xr;
+      double s = double(row[r]) * xr;
 #pragma omp simd reduction(+ : s)
       for (int64_t j = r + 1; j < n; ++j) {
-        s += row[j] * xs[j];
-        col[j] += row[j] * xr;
+        const double v = row[j];
+        s += v * xs[j];
+        col[j] += v * xr;
       }
       own[r] = s;
     }
@@ -123,7 +125,8 @@ Eigen::VectorXd upper_times(int64_t n, Row&& row_of, const Eigen::VectorXd& x) {
 Eigen::VectorXd times(const RowMatrix& S, const Eigen::VectorXd& x) {
   return upper_times(S.rows(), [&](int64_t r) { return S.data() + r * S.cols(); }, x);
 }
-Eigen::VectorXd times(const PackedSymmetric& S, const Eigen::VectorXd& x) {
+template <class T>
+Eigen::VectorXd times(const PackedSymmetricOf<T>& S, const Eigen::VectorXd& x) {
   return upper_times(S.n, [&](int64_t r) { return S.row(r); }, x);
 }
 
@@ -144,24 +147,27 @@ std::vector<double> packed_row_sums(int64_t n, Row&& row_of, Value&& value) {
     const int64_t c0 = t * kStrip, c1 = std::min(n, c0 + kStrip);
     double* a = acc.data();
     for (int64_t r = 0; r < c1; ++r) {
-      const double* row = row_of(r);
-      for (int64_t i = std::max(c0, r + 1); i < c1; ++i) a[i] += value(i, r, row[i]);
+      const auto* row = row_of(r);
+      for (int64_t i = std::max(c0, r + 1); i < c1; ++i) a[i] += value(i, r, double(row[i]));
       if (r < c0) continue;
       double s = a[r];
-      for (int64_t j = r; j < n; ++j) s += value(r, j, row[j]);
+      for (int64_t j = r; j < n; ++j) s += value(r, j, double(row[j]));
       a[r] = s;
     }
   }
   return acc;
 }
 
-std::vector<double> packed_sums(const PackedSymmetric& S) {
+template <class T>
+std::vector<double> packed_sums(const PackedSymmetricOf<T>& S) {
   return packed_row_sums(S.n, [&](int64_t r) { return S.row(r); },
                          [](int64_t, int64_t, double v) { return v; });
 }
 std::vector<double> packed_sums(const PackedViewFactors& F) {
-  return packed_row_sums(F.size(), [&](int64_t r) { return F.upper() + packed_base(F.size(), r); },
-                         [&](int64_t i, int64_t j, double v) { return F.from_exchange(i, j, v); });
+  return F.with_upper([&](const auto* s) {
+    return packed_row_sums(F.size(), [&](int64_t r) { return s + packed_base(F.size(), r); },
+                           [&](int64_t i, int64_t j, double v) { return F.from_exchange(i, j, v); });
+  });
 }
 
 constexpr double kClosureTarget = 1e-14;  // every |d_i (S d)_i / A_i − 1| below this
@@ -312,11 +318,12 @@ ClosureScaling closure(M& S, const std::vector<double>& area, Eigen::VectorXd S1
 
 // The largest change of any non-zero entry, max |t_i t_j − 1| (a max: the
 // same for any thread count).
-double largest_change(const PackedSymmetric& S, const Eigen::VectorXd& total) {
+template <class T>
+double largest_change(const PackedSymmetricOf<T>& S, const Eigen::VectorXd& total) {
   double worst = 0.0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(max : worst)
   for (int64_t i = 0; i < S.n; ++i) {
-    const double* row = S.row(i);
+    const T* row = S.row(i);
     const double ti = total[i];
     for (int64_t j = i; j < S.n; ++j)
       if (row[j] != 0) worst = std::max(worst, std::abs(ti * total[j] - 1.0));
@@ -328,7 +335,8 @@ double largest_change(const PackedSymmetric& S, const Eigen::VectorXd& total) {
 // upper triangle (fixed row blocks: the same for any thread count), not a
 // pass forming every F_ij with its division — the sums agree with those of
 // the stored F to round-off.
-std::vector<double> view_factor_sums(const PackedSymmetric& S, const std::vector<double>& d,
+template <class T>
+std::vector<double> view_factor_sums(const PackedSymmetricOf<T>& S, const std::vector<double>& d,
                                      const std::vector<double>& area) {
   const Eigen::VectorXd dv = Eigen::Map<const Eigen::VectorXd>(d.data(), Eigen::Index(d.size()));
   const Eigen::VectorXd Sd = times(S, dv);
@@ -337,18 +345,37 @@ std::vector<double> view_factor_sums(const PackedSymmetric& S, const std::vector
   return f;
 }
 
+// A float S scaled by t where it is read, t_i S_ij t_j, never in place:
+// storing the scaled values would round them again, and the next round's
+// S·1 (known from the last pass) would no longer be that of the stored S.
+template <class T>
+struct ScaledPacked {
+  const PackedSymmetricOf<T>& S;
+  const Eigen::VectorXd& t;
+  int64_t rows() const { return S.n; }
+  double coeff(int64_t i, int64_t j) const { return t[i] * S.coeff(i, j) * t[j]; }
+};
+template <class T>
+Eigen::VectorXd times(const ScaledPacked<T>& m, const Eigen::VectorXd& x) {
+  return m.t.cwiseProduct(times(m.S, Eigen::VectorXd(m.t.cwiseProduct(x))));
+}
+
 // closure() for packed S, without writing F: each round finds d (Newton,
 // or Sinkhorn–Knopp) and reads the row sums of F = diag(1/A) D S D in one
 // pass; when they close, d is the answer (F is formed from S and d where it
-// is read). Otherwise S ← D S D in place and the next round starts from
-// d = 1 (rare: one round closes the cube to 1e-14).
-ClosureScaling packed_closure(PackedSymmetric& S, const std::vector<double>& area, Eigen::VectorXd S1,
+// is read). Otherwise the next round starts from d = 1 on S scaled by the
+// rounds so far (rare: one round closes the cube to 1e-14): a double S is
+// scaled in place, S ← D S D; a float S stays as stored and the scaling is
+// kept beside it (`kept`, ScaledPacked), so it is rounded only once.
+template <class T>
+ClosureScaling packed_closure(PackedSymmetricOf<T>& S, const std::vector<double>& area, Eigen::VectorXd S1,
                               std::vector<double>& f_sums, std::vector<double>& d_out) {
+  constexpr bool kInPlace = std::is_same_v<T, double>;
   const int64_t n = S.n;
   ClosureScaling out;
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
-  Eigen::VectorXd total = ones;
-  std::vector<double> d_now(size_t(n), 1.0);  // the d of the F that S1 sums
+  Eigen::VectorXd total = ones, kept = ones;  // kept: float only, the earlier rounds' scaling
+  std::vector<double> d_now(size_t(n), 1.0);  // the d (times kept) of the F that S1 sums
   bool use_newton = true, trial = false;
   for (int round = 0; round < 8; ++round) {
     if (worst_row(ones, S1, area) < kClosureTarget) {
@@ -356,20 +383,29 @@ ClosureScaling packed_closure(PackedSymmetric& S, const std::vector<double>& are
       break;
     }
     if (trial) {  // the last d did not close: apply it to S, start again
+      if constexpr (kInPlace) {
 #pragma omp parallel for schedule(dynamic, 64)
-      for (int64_t i = 0; i < n; ++i) {
-        double* row = S.row(i);
-        for (int64_t j = i; j < n; ++j) row[j] *= d_now[size_t(i)] * d_now[size_t(j)];
+        for (int64_t i = 0; i < n; ++i) {
+          T* row = S.row(i);
+          for (int64_t j = i; j < n; ++j) row[j] *= d_now[size_t(i)] * d_now[size_t(j)];
+        }
+      } else {
+        kept = total;
       }
       std::fill(d_now.begin(), d_now.end(), 1.0);
     }
     Eigen::VectorXd d;
-    if (!(use_newton && newton_step(S, area, S1, d, out.iterations))) {
-      use_newton = false;
-      d = sinkhorn_knopp(S, area, S1, out.iterations);
-    }
+    auto find_d = [&](const auto& M) {
+      if (!(use_newton && newton_step(M, area, S1, d, out.iterations))) {
+        use_newton = false;
+        d = sinkhorn_knopp(M, area, S1, out.iterations);
+      }
+    };
+    if constexpr (kInPlace) find_d(S);
+    else find_d(ScaledPacked<T>{S, kept});
     total = total.cwiseProduct(d);
-    d_now.assign(d.data(), d.data() + n);
+    if constexpr (kInPlace) d_now.assign(d.data(), d.data() + n);
+    else d_now.assign(total.data(), total.data() + n);  // kept · d
     f_sums = view_factor_sums(S, d_now, area);
     out.max_relative_change = largest_change(S, total);
     ++out.iterations;
@@ -402,6 +438,7 @@ std::vector<double> exchange_to_view_factors_summed(SparseRowMatrix& S, const st
 std::vector<double> row_sums(const RowMatrix& M) { return sums(M); }
 std::vector<double> row_sums(const SparseRowMatrix& M) { return sums(M); }
 std::vector<double> row_sums(const PackedSymmetric& S) { return packed_sums(S); }
+std::vector<double> row_sums(const PackedSymmetricSingle& S) { return packed_sums(S); }
 std::vector<double> row_sums(const PackedViewFactors& F) { return packed_sums(F); }
 
 Residuals residuals(const RowMatrix& F, const std::vector<double>& area) {
@@ -453,13 +490,15 @@ Residuals residuals(const PackedViewFactors& F, const std::vector<double>& area,
                     const std::vector<double>& f_sums) {
   // Packed: both from the one stored S_ij (no mirror to fetch).
   const int64_t n = F.size();
-  return tiled_residuals(
-      n,
-      [&](int64_t i, int64_t j) {
-        const double v = F.upper()[packed_base(n, i) + j];
-        return std::pair{F.from_exchange(i, j, v), F.from_exchange(j, i, v)};
-      },
-      area, f_sums);
+  return F.with_upper([&](const auto* s) {
+    return tiled_residuals(
+        n,
+        [&](int64_t i, int64_t j) {
+          const double v = s[packed_base(n, i) + j];
+          return std::pair{F.from_exchange(i, j, v), F.from_exchange(j, i, v)};
+        },
+        area, f_sums);
+  });
 }
 
 Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area) {
@@ -509,6 +548,12 @@ ClosureScaling closure_view_factors(SparseRowMatrix& S, const std::vector<double
   return closure(S, area, Eigen::Map<const Eigen::VectorXd>(s_sums.data(), int64_t(s_sums.size())), &f_sums);
 }
 ClosureScaling closure_scaling(PackedSymmetric& S, const std::vector<double>& area,
+                               const std::vector<double>& s_sums, std::vector<double>& f_sums,
+                               std::vector<double>& d) {
+  return packed_closure(S, area, Eigen::Map<const Eigen::VectorXd>(s_sums.data(), int64_t(s_sums.size())),
+                        f_sums, d);
+}
+ClosureScaling closure_scaling(PackedSymmetricSingle& S, const std::vector<double>& area,
                                const std::vector<double>& s_sums, std::vector<double>& f_sums,
                                std::vector<double>& d) {
   return packed_closure(S, area, Eigen::Map<const Eigen::VectorXd>(s_sums.data(), int64_t(s_sums.size())),

@@ -32,6 +32,7 @@ std::vector<double> row_sums(const SparseRowMatrix& M);
 // Packed (solver/packed_symmetric.h, io/packed_view_factors.h): Σ over the
 // whole row, the terms in the same order as over the mirrored dense row.
 std::vector<double> row_sums(const PackedSymmetric& S);
+std::vector<double> row_sums(const PackedSymmetricSingle& S);
 std::vector<double> row_sums(const PackedViewFactors& F);
 
 // Sparse: reciprocity is checked over the stored entries (and their mirrors).
@@ -87,8 +88,12 @@ ClosureScaling closure_view_factors(SparseRowMatrix& S, const std::vector<double
                                     const std::vector<double>& s_sums, std::vector<double>& f_sums);
 // The same for packed S, which is not turned into F: on return d holds the
 // scaling with F = diag(1/A) D S D (PackedViewFactors(n, S.upper, d, A);
-// S itself may have been scaled by earlier rounds) and f_sums its row sums.
+// a double S may have been scaled by earlier rounds, a float one never is:
+// it stays as stored, rounded once) and f_sums its row sums.
 ClosureScaling closure_scaling(PackedSymmetric& S, const std::vector<double>& area,
+                               const std::vector<double>& s_sums, std::vector<double>& f_sums,
+                               std::vector<double>& d);
+ClosureScaling closure_scaling(PackedSymmetricSingle& S, const std::vector<double>& area,
                                const std::vector<double>& s_sums, std::vector<double>& f_sums,
                                std::vector<double>& d);
 

@@ -11,34 +11,38 @@ namespace vfs {
 // upper triangle (zeros included), so each page is first touched by the
 // thread that computes its row, in parallel, rather than all of them by one
 // zeroing pass up front — in huge pages.
-DenseExchange::DenseExchange(int64_t n)
-    : n_(n), S_{n, std::shared_ptr<double[]>(new double[size_t(packed_size(n))])},
+template <class T>
+DenseExchangeOf<T>::DenseExchangeOf(int64_t n)
+    : n_(n), S_{n, std::shared_ptr<T[]>(new T[size_t(packed_size(n))])},
       err_(new EstimateCode[size_t(packed_size(n))]) {
-  advise_huge_pages(S_.upper.get(), size_t(packed_size(n)) * sizeof(double));
+  advise_huge_pages(S_.upper.get(), size_t(packed_size(n)) * sizeof(T));
   advise_huge_pages(err_.get(), size_t(packed_size(n)) * sizeof(EstimateCode));
 }
 
-UpperRowSink DenseExchange::sink() {
+template <class T>
+UpperRowSink DenseExchangeOf<T>::sink() {
   return [this](int64_t i, std::span<const UpperEntry> upper) {
     EstimateCode* e = err_.get() + index(i, 0);
-    double* row = S_.row(i);
+    T* row = S_.row(i);
     int64_t j = i;
     for (const UpperEntry& u : upper) {
-      for (; j < u.j; ++j) row[j] = 0.0, e[j] = 0;
-      row[j] = u.exchange;
+      for (; j < u.j; ++j) row[j] = 0, e[j] = 0;
+      row[j] = T(u.exchange);  // float: rounded to nearest
       e[j] = encode_estimate(u.error);
       ++j;
     }
-    for (; j < n_; ++j) row[j] = 0.0, e[j] = 0;
+    for (; j < n_; ++j) row[j] = 0, e[j] = 0;
   };
 }
 
-void DenseExchange::add_error(int64_t i, int64_t j, double e) {
+template <class T>
+void DenseExchangeOf<T>::add_error(int64_t i, int64_t j, double e) {
   EstimateCode& x = err_[index(i, j)];
   x = encode_estimate(decode_estimate(x) + e);
 }
 
-ErrorRows DenseExchange::error_rows(const std::vector<double>& area) const {
+template <class T>
+ErrorRows DenseExchangeOf<T>::error_rows(const std::vector<double>& area) const {
   // Blocks of about equal triangle area; each sums its rows' mirrored
   // entries into its own column partials, added in block order at the end.
   // err / min(A_i, A_j) = err · max(1/A_i, 1/A_j): no division per entry.
@@ -69,19 +73,25 @@ ErrorRows DenseExchange::error_rows(const std::vector<double>& area) const {
   return out;
 }
 
-RowSource DenseExchange::error_view_factors(const std::vector<double>& area, const PackedViewFactors& F,
-                                             double widen) const {
+template <class T>
+RowSource DenseExchangeOf<T>::error_view_factors(const std::vector<double>& area, const PackedViewFactors& F,
+                                                 double widen) const {
   RowSource src;
   src.rows = src.cols = n_;
   const int64_t n = n_;
   src.fill = [err = err_, area, n, F, widen](int64_t i0, int64_t i1, double* out) {
-    expand_packed_rows(n, i0, i1, out, err.get(), [&](int64_t i, int64_t j, int64_t k) {
-      const double e = decode_estimate(err[k]) / area[i];
-      return widen == 0 ? e : e + widen * F.from_exchange(i, j, F.upper()[k]);
+    F.with_upper([&](const auto* s) {
+      expand_packed_rows(n, i0, i1, out, err.get(), [&](int64_t i, int64_t j, int64_t k) {
+        const double e = decode_estimate(err[k]) / area[i];
+        return widen == 0 ? e : e + widen * F.from_exchange(i, j, double(s[k]));
+      });
     });
   };
   return src;
 }
+
+template class DenseExchangeOf<double>;
+template class DenseExchangeOf<float>;
 
 UpperRowSink SparseExchange::sink() {
   return [this](int64_t i, std::span<const UpperEntry> upper) {

@@ -8,10 +8,14 @@
 // and the error estimates as the packed upper triangle in 16-bit codes
 // rounded up (solver/estimate_code.h), so the peak stays near
 // (0.5 + 0.0625) × 8N² bytes, and fresh memory (which this machine zeroes
-// slowly on first touch) is that much less.
+// slowly on first touch) is that much less. S is held as T: double, or
+// float when the tolerance leaves room for its rounding
+// (solver/packed_symmetric.h; compute.cpp picks, finish() widens each
+// estimate by it): then (0.25 + 0.0625) × 8N².
 // Sparse: the upper rows as they come, then S and the error estimates as CSR
 // with the same structure: memory O(nnz + N), never N².
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include <omp.h>
@@ -31,12 +35,16 @@ struct ErrorRows {
   std::vector<double> worst;  // max over j ≥ i of err S_ij / min(A_i, A_j)
 };
 
-class DenseExchange {
+template <class T>
+class DenseExchangeOf {
  public:
-  using Matrix = PackedSymmetric;
+  using Matrix = PackedSymmetricOf<T>;
   // A stored estimate is below this factor times the computed one (16-bit codes).
   static constexpr double kStoredAbove = 1.0 + 1.0 / 128;
-  explicit DenseExchange(int64_t n);
+  // |stored S_ij − assembled S_ij| ≤ this × |stored S_ij| (double: 0, as computed).
+  static constexpr double kStoredRounding =
+      std::is_same_v<T, float> ? kSingleRounding / (1 - kSingleRounding) : 0.0;
+  explicit DenseExchangeOf(int64_t n);
   UpperRowSink sink();  // writes the packed upper triangle (contiguous rows)
   void finish_assembly() {}  // nothing to mirror: S stays packed
   Matrix& exchange() { return S_; }
@@ -51,7 +59,8 @@ class DenseExchange {
   void add_error(int64_t i, int64_t j, double e);  // i <= j
   // The estimates of F_ij = S_ij / A_i, for the result (row by row).
   // `F` and `widen`: closure scaled F to F by at most `widen` × F_ij (from
-  // the estimated raw value), which each estimate then includes.
+  // the estimated raw value), which each estimate then includes (finish()
+  // adds the storage rounding to `widen`: it too is relative to F_ij).
   RowSource error_view_factors(const std::vector<double>& area, const PackedViewFactors& F,
                                double widen) const;
   // No-op: dense zeros stay in place.
@@ -60,14 +69,18 @@ class DenseExchange {
  private:
   int64_t index(int64_t i, int64_t j) const { return packed_base(n_, i) + j; }
   int64_t n_;
-  PackedSymmetric S_;
+  Matrix S_;
   std::shared_ptr<EstimateCode[]> err_;  // packed upper triangle, row by row
 };
+
+using DenseExchange = DenseExchangeOf<double>;
+using DenseExchangeSingle = DenseExchangeOf<float>;
 
 class SparseExchange {
  public:
   using Matrix = SparseRowMatrix;
   static constexpr double kStoredAbove = 1.0;  // estimates kept as computed
+  static constexpr double kStoredRounding = 0.0;  // S kept as computed
   explicit SparseExchange(int64_t n) : rows_(n) {}
   UpperRowSink sink();
   // Mirrors the upper rows into full symmetric CSR (S and its estimates).
@@ -89,13 +102,15 @@ class SparseExchange {
   SparseRowMatrix S_, E_;  // same structure until drop_zeros
 };
 
+template <class T>
 template <class Fn>
-void DenseExchange::for_each_upper_error(Fn&& f) const {
+void DenseExchangeOf<T>::for_each_upper_error(Fn&& f) const {
   for (int64_t i = 0; i < n_; ++i) for_each_upper_error_in_row(i, f);
 }
 
+template <class T>
 template <class Fn>
-void DenseExchange::for_each_upper_error_in_row(int64_t i, Fn&& f) const {
+void DenseExchangeOf<T>::for_each_upper_error_in_row(int64_t i, Fn&& f) const {
   const EstimateCode* row = err_.get() + index(i, i);
   for (int64_t j = i; j < n_; ++j)
     if (row[j - i] != 0) f(i, j, decode_estimate(row[j - i]));

@@ -34,11 +34,12 @@ void update_row(SparseRowMatrix& m, int64_t i, Fn&& f) {
   for (int64_t k = m.outerIndexPtr()[i]; k < m.outerIndexPtr()[i + 1]; ++k) val[k] = f(idx[k], val[k]);
 }
 // Packed symmetric: only j >= i (the entries below the diagonal are the
-// same storage, reached from row j).
-template <class Fn>
-void update_row(PackedSymmetric& m, int64_t i, Fn&& f) {
-  double* row = m.row(i);
-  for (int64_t j = i; j < m.n; ++j) row[j] = f(j, row[j]);
+// same storage, reached from row j). f sees the stored value in double;
+// what it returns is stored back as T (float storage rounds it again).
+template <class T, class Fn>
+void update_row(PackedSymmetricOf<T>& m, int64_t i, Fn&& f) {
+  T* row = m.row(i);
+  for (int64_t j = i; j < m.n; ++j) row[j] = T(f(j, double(row[j])));
 }
 
 }  // namespace vfs

@@ -16,6 +16,7 @@
 #include "solver/compute.h"
 #include "solver/enclosure.h"
 #include "solver/packed_symmetric.h"
+#include "bench/closed_forms.h"
 #include "tests/inward_cube.h"
 #include "tests/scratch_dir.h"
 
@@ -206,6 +207,134 @@ TEST_F(PackedResult, ARunKeptPackedIsTheRunAsMatrices) {
   EXPECT_TRUE(a.view_factors == b.view_factors);
   EXPECT_TRUE(a.view_factors == m.view_factors);
   EXPECT_TRUE(a.error_estimates == b.error_estimates);
+}
+
+// Float storage (solver/packed_symmetric.h): at the tolerance floor and
+// above, dense runs of the adaptive method with sane areas; otherwise double.
+TEST(PackedSingle, TheRuleIsTheToleranceFloorTheMethodAndTheAreas) {
+  SolverSettings s;
+  const std::vector<double> unit(10, 1.0);
+  s.tolerance = 1e-6;
+  EXPECT_TRUE(dense_single_precision(s, unit));
+  s.tolerance = 0x1p-20;
+  EXPECT_TRUE(dense_single_precision(s, unit));
+  s.tolerance = std::nextafter(0x1p-20, 0.0);
+  EXPECT_FALSE(dense_single_precision(s, unit));
+  s.tolerance = 1e-8;
+  EXPECT_FALSE(dense_single_precision(s, unit));
+  s.tolerance = 1e-4;
+  EXPECT_TRUE(dense_single_precision(s, unit));
+  EXPECT_FALSE(dense_single_precision(s, {1.0, 0x1p-61}));
+  EXPECT_FALSE(dense_single_precision(s, {1.0, 0x1p61}));
+  s.order = 4;  // the fixed-order seed method: no estimates to carry the rounding
+  EXPECT_FALSE(dense_single_precision(s, unit));
+}
+
+std::string cube_scene_at(int patches, const char* tolerance) {
+  return std::string("solver: {tolerance: ") + tolerance + "}\nsurfaces:" +
+         testing::inward_cube_faces(", patches: [" + std::to_string(patches) + ", " +
+                                    std::to_string(patches) + "]");
+}
+
+double exact_cube_factor(const ViewFactorResult& r, int64_t i, int64_t j, double h) {
+  return bench::cube_patch_factor(&r.patch_centroid(i, 0), &r.patch_normal(i, 0), &r.patch_centroid(j, 0),
+                                  &r.patch_normal(j, 0), h);
+}
+
+// The cube with 8 × 8 patches on its floor and lid (side 1/8) and whole
+// walls: at 1e-6 S is held in float32, and still every estimate covers
+// |F − exact| (floor and lid pairs, exact by the rectangle closed forms),
+// every estimate includes the storage rounding, reciprocity and closure
+// hold to round-off (S symmetric, closure on the stored values), and the
+// result is the same on 1 and 2 threads.
+TEST(PackedSingle, AFloatStoreKeepsEstimatesReciprocityAndClosure) {
+  const Scene scene = parse_scene(cube_scene_at(8, "1.0e-6"), "cube.yaml");
+  ComputeOptions one, two;
+  one.solver = two.solver = scene.solver;
+  one.threads = 1, two.threads = 2;
+  const ViewFactorResult r = compute_view_factors(scene, one);
+  const ViewFactorResult q = compute_view_factors(scene, two);
+  EXPECT_EQ(r.exchange_precision_bits, 32);
+  const int64_t n = int64_t(r.patch_area.size());
+  ASSERT_EQ(r.view_factors.rows(), n);
+  ASSERT_EQ(r.error_estimates.rows(), n);
+  EXPECT_TRUE(q.view_factors == r.view_factors);
+  EXPECT_TRUE(q.error_estimates == r.error_estimates);
+  EXPECT_LE(r.max_reciprocity_error, 1e-14);
+  EXPECT_LE(r.max_closure_error, 1e-13);
+  // Floor and lid patches: the first 2 × 64 rows and columns.
+  const int64_t grid = 2 * 64;
+  double worst = 0, worst_ratio = 0;
+  for (int64_t i = 0; i < grid; ++i)
+    for (int64_t j = 0; j < grid; ++j) {
+      const double f = r.view_factors(i, j), e = r.error_estimates(i, j);
+      if (f != 0) {
+        ASSERT_GE(e, 0x1p-24 * f) << i << ", " << j;  // the rounding is in it
+      }
+      if (r.patch_surface[size_t(i)] == r.patch_surface[size_t(j)]) continue;  // coplanar: 0
+      const double err = std::abs(f - exact_cube_factor(r, i, j, 1.0 / 8));
+      ASSERT_LE(err, e) << i << ", " << j;
+      worst = std::max(worst, err);
+      worst_ratio = std::max(worst_ratio, err / e);
+    }
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_LE(r.error_estimates.maxCoeff(), r.max_error_estimate);
+  EXPECT_LT(worst_ratio, 1.0);
+}
+
+// Below the floor the store is double, at the floor float; both hold
+// reciprocity and closure to round-off.
+TEST(PackedSingle, BelowTheFloorTheStoreIsDouble) {
+  for (const char* tol : {"1.0e-8", "1.0e-6"}) {
+    const Scene scene = parse_scene(cube_scene_at(4, tol), "cube.yaml");
+    ComputeOptions options;
+    options.solver = scene.solver;
+    const ViewFactorResult r = compute_view_factors(scene, options);
+    EXPECT_EQ(r.exchange_precision_bits, std::string(tol) == "1.0e-8" ? 64 : 32) << tol;
+    EXPECT_LE(r.max_reciprocity_error, 1e-14) << tol;
+    EXPECT_LE(r.max_closure_error, 1e-13) << tol;
+  }
+}
+
+// A packed F over a float S is formed in double from the stored values,
+// and is written float64 as such (the same F as the matrix of those values),
+// with the precision recorded as an attribute.
+TEST_F(PackedResult, AFloatPackedResultWritesItsValuesAsDoubles) {
+  const int64_t n = 150;
+  const Symmetric x = random_symmetric(n, 7);
+  std::shared_ptr<float[]> single(new float[size_t(packed_size(n))]);
+  for (int64_t k = 0; k < packed_size(n); ++k) single[k] = float(x.packed.upper[k]);
+  ViewFactorResult r;
+  r.scene_text = "packed\n";
+  r.surface_names = {"all"};
+  r.surface_area = {1.0};
+  r.first_patch = {0};
+  r.patch_count = {n};
+  r.patch_surface.assign(size_t(n), 0);
+  r.patch_area = x.area;
+  r.patch_centroid = RowMatrix::Zero(n, 3);
+  r.patch_normal = RowMatrix::Zero(n, 3);
+  r.surface_view_factors = RowMatrix::Zero(1, 1);
+  r.view_factors_packed = PackedViewFactors(n, std::shared_ptr<const float[]>(single), x.d, x.area);
+  r.exchange_precision_bits = 32;
+  EXPECT_TRUE(r.view_factors_packed.single_precision());
+  write_result(path("single.h5"), r);
+  const ViewFactorResult back = read_result(path("single.h5"));
+  EXPECT_EQ(back.exchange_precision_bits, 32);
+  ASSERT_EQ(back.view_factors.rows(), n);
+  const auto sums = row_sums(r.view_factors_packed);
+  for (int64_t i = 0; i < n; ++i) {
+    double s = 0;
+    for (int64_t j = 0; j < n; ++j) {
+      const int64_t k = i <= j ? packed_base(n, i) + j : packed_base(n, j) + i;
+      const double v = double(single[k]);
+      const double ref = v == 0 ? 0.0 : v * (x.d[size_t(i)] * x.d[size_t(j)]) / x.area[size_t(i)];
+      ASSERT_NEAR(back.view_factors(i, j), ref, 1e-15 * std::abs(ref)) << i << ", " << j;
+      ASSERT_EQ(back.view_factors(i, j), r.F(i, j));
+      s += r.F(i, j);
+    }
+    EXPECT_EQ(sums[size_t(i)], s) << i;
+  }
 }
 
 }  // namespace
