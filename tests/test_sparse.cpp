@@ -65,14 +65,42 @@ TEST(SparseStorage, CubeFaceFactorsAreExactAndTheLayoutIsCsr) {
   EXPECT_EQ(back.max_closure_error, r.max_closure_error);
 }
 
+// The cube at `tolerance` (closed_cube's 1e-6 replaced).
+std::string closed_cube_at(int patches, const char* tolerance, const char* extra = "") {
+  std::string s = closed_cube(patches, extra);
+  const std::string from = "tolerance: 1.0e-6";
+  s.replace(s.find(from), from.size(), std::string("tolerance: ") + tolerance);
+  return s;
+}
+
+// Below the float floor (solver/packed_symmetric.h) dense holds S in double:
+// the same factors as sparse to round-off.
 TEST(SparseStorage, SameFactorsAsDense) {
-  const ViewFactorResult d = run(closed_cube(2));
-  const ViewFactorResult s = run(closed_cube(2, "  storage: sparse\n"));
+  const ViewFactorResult d = run(closed_cube_at(2, "1.0e-8"));
+  const ViewFactorResult s = run(closed_cube_at(2, "1.0e-8", "  storage: sparse\n"));
+  EXPECT_EQ(d.exchange_precision_bits, 64);
   ASSERT_EQ(d.view_factors.rows(), s.view_factors_sparse.rows());
   for (int64_t i = 0; i < d.view_factors.rows(); ++i)
     for (int64_t j = 0; j < d.view_factors.cols(); ++j)
       // Closure scaling sums in a different order (Eigen's dense product).
       EXPECT_NEAR(d.view_factors(i, j), s.view_factors_sparse.coeff(i, j), 1e-15);
+}
+
+// At 1e-6 dense holds S in float32 (sparse never does): the two differ by
+// the storage rounding, 2^-24 of F_ij, and what closure does with it (a few
+// times that), which the dense estimate includes.
+TEST(SparseStorage, DenseInFloatDiffersFromSparseByItsRounding) {
+  const ViewFactorResult d = run(closed_cube(2));
+  const ViewFactorResult s = run(closed_cube(2, "  storage: sparse\n"));
+  EXPECT_EQ(d.exchange_precision_bits, 32);
+  EXPECT_EQ(s.exchange_precision_bits, 64);
+  ASSERT_EQ(d.view_factors.rows(), s.view_factors_sparse.rows());
+  for (int64_t i = 0; i < d.view_factors.rows(); ++i)
+    for (int64_t j = 0; j < d.view_factors.cols(); ++j) {
+      const double f = d.view_factors(i, j), diff = std::abs(f - s.view_factors_sparse.coeff(i, j));
+      EXPECT_LE(diff, 4 * 0x1p-24 * f + 1e-15) << i << ", " << j;
+      EXPECT_LE(diff, d.error_estimates(i, j)) << i << ", " << j;
+    }
 }
 
 // Dropping keeps reciprocity and (with closure enforcement) closure, leaves
