@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/gauss_legendre.h"
+#include "solver/line_arc_edges.h"
 
 namespace vfs {
 namespace {
@@ -73,6 +74,10 @@ double adaptive(const Edge& e, double a, double b, double tol, int depth, int64_
 // peak, so the interval is first cut at the nearest point and graded
 // geometrically away from it.
 double edge_integral(const Edge& e, double tol, int64_t& evals) {
+  // Segments and circle arcs (disks, cylinders, cones): in closed form.
+  if (double exact; has_line_arc_edges(*e.shape) &&
+                    line_arc_edge(*e.shape, e.u0, e.v0, e.du, e.dv, *e.p, *e.m, exact, evals))
+    return exact;
   Vec3 x[kSamples + 1];
   double best = 1e300, length = 0;
   int kbest = 0;
