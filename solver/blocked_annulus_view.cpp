@@ -5,16 +5,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "solver/gauss_legendre.h"
+#include "solver/line_arc_edges.h"
 #include "solver/min_sinusoid.h"
 
 namespace vfs {
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
-// Collapsed Gauss on each triangle at these two orders; halved (into four)
-// where they differ by more than the triangle's share of the tolerance.
-constexpr int kLow = 8, kHigh = 12, kMaxDepth = 10;
 
 struct P2 {
   double x, y;  // (ψ, φ)
@@ -35,47 +32,6 @@ int clip(const Poly& in, int n, double a, double b, double c, Poly& out) {
     }
   }
   return k;
-}
-
-struct Integrand {
-  Vec3 c, e1, e2, pm, m;  // pm = p; m the weighted normal
-  double r, z;            // blocker radius; height of p over the target plane
-  // Kernel × area element at (ψ, φ): ρ = r / cos ψ, dA = ρ² tan ψ dψ dφ.
-  double operator()(double psi, double phi) const {
-    const double cps = std::cos(psi), rho = r / cps;
-    const Vec3 R = c + rho * (std::cos(phi) * e1 + std::sin(phi) * e2) - pm;
-    const double r2 = R.squaredNorm();
-    return std::max(0.0, m.dot(R)) * z / (std::numbers::pi * r2 * r2) * rho * rho * std::sin(psi) / cps;
-  }
-};
-
-// ∫ over triangle (a, b, c) by collapsed Gauss: x = a + s (b − a) + s t (c − b).
-double triangle(const Integrand& f, const P2& a, const P2& b, const P2& c, const GaussRule& g) {
-  const double jac = std::abs((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x));
-  double sum = 0;
-  for (size_t i = 0; i < g.x.size(); ++i) {
-    const double s = g.x[i];
-    double line = 0;
-    for (size_t j = 0; j < g.x.size(); ++j) {
-      const double t = g.x[j];
-      line += g.w[j] * f(a.x + s * (b.x - a.x) + s * t * (c.x - b.x), a.y + s * (b.y - a.y) + s * t * (c.y - b.y));
-    }
-    sum += g.w[i] * s * line;
-  }
-  return sum * jac;
-}
-
-double adaptive(const Integrand& f, const P2& a, const P2& b, const P2& c, double tol, int depth,
-                int64_t& evaluations) {
-  const double lo = triangle(f, a, b, c, gauss_legendre(kLow));
-  const double hi = triangle(f, a, b, c, gauss_legendre(kHigh));
-  evaluations += kLow * kLow + kHigh * kHigh;
-  if (std::abs(hi - lo) <= tol || depth >= kMaxDepth) return hi;
-  const P2 ab{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}, bc{0.5 * (b.x + c.x), 0.5 * (b.y + c.y)},
-      ca{0.5 * (c.x + a.x), 0.5 * (c.y + a.y)};
-  const double t4 = 0.25 * tol;
-  return adaptive(f, a, ab, ca, t4, depth + 1, evaluations) + adaptive(f, ab, b, bc, t4, depth + 1, evaluations) +
-         adaptive(f, ca, bc, c, t4, depth + 1, evaluations) + adaptive(f, ab, bc, ca, t4, depth + 1, evaluations);
 }
 
 }  // namespace
@@ -106,7 +62,8 @@ bool coaxial_annulus_target(const Region& q, const CylinderBlocker& b, AnnulusTa
 }
 
 bool cylinder_hidden_view_of_annulus(const Vec3& p, const Vec3& m, const Region& q, const AnnulusTarget& t,
-                                     const CylinderBlocker& b, double tol, int64_t& evaluations, double& out) {
+                                     const CylinderBlocker& b, double /*tol: closed form*/, int64_t& evaluations,
+                                     double& out) {
   const double hp = b.axis.dot(p - b.base), slack = 1e-12 * b.height;
   if (hp < -slack || hp > b.height + slack) return false;
   const Vec3 rel = p - t.c;
@@ -126,7 +83,6 @@ bool cylinder_hidden_view_of_annulus(const Vec3& p, const Vec3& m, const Region&
   const double phip = std::atan2(t.e2.dot(pp), t.e1.dot(pp));
   // Hidden: φ − φ_p − 2πk ∈ [θ + ψ, 2π − θ − ψ]. Over ψ ∈ [ψ0, ψ1] that
   // spans at most [θ + ψ0, 2π − θ − ψ0] + φ_p + 2πk.
-  const Integrand f{t.c, t.e1, t.e2, p, m, r, z};
   const Poly boxp{P2{psi0, box.v0}, P2{psi1, box.v0}, P2{psi1, box.v1}, P2{psi0, box.v1}};
   double sum = 0;
   int pieces = 0;
@@ -142,11 +98,25 @@ bool cylinder_hidden_view_of_annulus(const Vec3& p, const Vec3& m, const Region&
     if (nb < 3) continue;
     sizes[pieces++] = nb;
   }
-  int triangles = 0;
-  for (int k = 0; k < pieces; ++k) triangles += sizes[k] - 2;
+  // Each hidden polygon's contour in closed form: its edges in (ψ, φ) are
+  // arcs (ψ constant), radial segments (φ constant) or pieces of the
+  // tangent lines (φ ∓ ψ constant), all straight or circular in space.
+  // Counter-clockwise in (ψ, φ) is counter-clockwise around e1 × e2.
+  const double turn = t.n.dot(t.e1.cross(t.e2)) > 0 ? 1.0 : -1.0;
+  const auto at = [&](const P2& v) {
+    return t.c + r / std::cos(v.x) * (std::cos(v.y) * t.e1 + std::sin(v.y) * t.e2);
+  };
   for (int k = 0; k < pieces; ++k)
-    for (int i = 1; i + 1 < sizes[k]; ++i)
-      sum += adaptive(f, polys[k][0], polys[k][i], polys[k][i + 1], tol / std::max(triangles, 1), 0, evaluations);
+    for (int i = 0; i < sizes[k]; ++i) {
+      const P2& a = polys[k][i];
+      const P2& c = polys[k][(i + 1) % sizes[k]];
+      double term;
+      const bool ok = a.x == c.x ? arc_term(t.c, t.e1, t.e2, r / std::cos(a.x), a.y, c.y, p, m, term, evaluations)
+                                 : segment_term(at(a), at(c), p, m, term);
+      if (!ok) return false;  // p on an edge's line or circle
+      sum += term;
+    }
+  sum *= -turn / kTwoPi;
   out = sum;
   return true;
 }

@@ -13,9 +13,10 @@
 // point of a tangent line at distance S = √(ρ² − r²) past its tangent point
 // lies atan(S/r) further round. In (ψ, φ) the hidden set is therefore the
 // target's parameter box clipped by two straight lines — convex polygons —
-// and the kernel, with area element ρ² tan ψ dψ dφ, is smooth on them: the
-// inner integral is 2-D Gauss on triangles, nested orders, halved where they
-// differ. No ray, no sampling.
+// whose edges are arcs (ψ constant), radial segments (φ constant) or pieces
+// of the tangent lines: the view of each is its contour integral
+// (contour_view.h) in closed form (line_arc_edges.h). No ray, no sampling,
+// no quadrature.
 #include <cstdint>
 
 #include "solver/blocked_cylinder_view.h"
@@ -34,10 +35,11 @@ struct AnnulusTarget {
 // parametrisation the one assumed).
 bool coaxial_annulus_target(const Region& q, const CylinderBlocker& b, AnnulusTarget& t);
 
-// |m| · F(p → part of q hidden by b), to about `tol` absolute; false (out
-// untouched) when p fails a condition: outside the slab, within r (1 + 1e-9)
-// of the axis, not strictly in front of the target's plane, or some point of
-// q behind p's tangent plane.
+// |m| · F(p → part of q hidden by b), exact to round-off (`tol` is not
+// needed); false (out untouched) when p fails a condition: outside the
+// slab, within r (1 + 1e-9) of the axis, not strictly in front of the
+// target's plane, some point of q behind p's tangent plane, or on an edge
+// of the hidden part.
 bool cylinder_hidden_view_of_annulus(const Vec3& p, const Vec3& m, const Region& q, const AnnulusTarget& t,
                                      const CylinderBlocker& b, double tol, int64_t& evaluations, double& out);
 
