@@ -7,9 +7,11 @@
 // s = ±1 turns x_u × x_v into Q's front normal). When p lies on Q itself
 // (the self-view of a concave patch) the small circle cut out around p adds
 // |m|: the horizon of p's tangent plane. Degenerate edges (a pole, an apex)
-// contribute nothing. Each edge is integrated adaptively, graded towards the
-// point of the edge nearest p, so touching pairs (p next to a shared edge)
-// and self-views are as cheap as far ones.
+// contribute nothing. Segments and circle arcs (every edge of a disk,
+// cylinder or cone patch) are integrated in closed form (line_arc_edges.h);
+// other edges adaptively, graded towards the point of the edge nearest p, so
+// touching pairs (p next to a shared edge) and self-views are as cheap as
+// far ones.
 #include <cstdint>
 #include <utility>
 #include <vector>

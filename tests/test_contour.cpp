@@ -1,7 +1,7 @@
 // The contour (Stokes) form of the point-to-region view factor against
 // closed forms: a rectangle seen from above, patches inside a sphere (where
-// the kernel is constant), and a cylinder's wall seen from a point of its
-// base next to the rim.
+// the kernel is constant), a cylinder's wall seen from a point of its base
+// next to the rim, and a disk and an annulus from a parallel element.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,6 +104,35 @@ TEST(ContourView, CylinderWallFromItsBaseNextToTheRim) {
     EXPECT_NEAR(point_to_region_contour(p, {0, 0, 1}, q, false, 1e-13, evals), 1 - to_top(p), allowed)
         << "x " << x;
   }
+}
+
+// Element parallel to a coaxial disk of radius R, at distance r from its
+// axis and height z (Howell's catalogue), written with the distances to the
+// rim so that it keeps its digits next to it.
+double element_to_parallel_disk(double R, double r, double z) {
+  const double near = (r - R) * (r - R) + z * z, far = (r + R) * (r + R) + z * z;
+  return 0.5 * (1 - (z * z + (r - R) * (r + R)) / std::sqrt(near * far));
+}
+
+TEST(ContourView, DiskAndAnnulusFromAParallelElement) {
+  // Every edge an arc (the seams cancel): the closed-form arcs, on the axis,
+  // off it, and 1e-6 from the rim inside and outside.
+  const Frame f = make_frame({0.48, -0.096, 0.872}, Vec3(0.36, 0.928, -0.096));
+  const Vec3 c(0.3, -0.7, 1.1);
+  const Disk disk(c, f, 1, 0, 0, 2 * kPi), annulus(c, f, 1, 0.5, 0, 2 * kPi);
+  int64_t evals = 0;
+  for (double r : {0.0, 0.3, 1 - 1e-6, 1 + 1e-6, 2.0})
+    for (double z : {1e-6, 0.5, 2.0}) {
+      const Vec3 p = c + r * (std::cos(0.7) * f.e1 + std::sin(0.7) * f.e2) + z * f.axis;
+      const Vec3 m = -f.axis;
+      const double full = element_to_parallel_disk(1, r, z);
+      // Round-off grows like ε R / (distance to the rim).
+      const double allowed = std::abs(r - 1) < 1e-5 && z < 1e-5 ? 1e-9 : 1e-13;
+      EXPECT_NEAR(point_to_region_contour(p, m, make_region(disk, 1.0, disk.domain()), false, 1e-14, evals),
+                  full, allowed) << "r " << r << " z " << z;
+      EXPECT_NEAR(point_to_region_contour(p, m, make_region(annulus, 1.0, annulus.domain()), false, 1e-14, evals),
+                  full - element_to_parallel_disk(0.5, r, z), allowed) << "r " << r << " z " << z;
+    }
 }
 
 }  // namespace
