@@ -1,13 +1,14 @@
 // The analytic validation cases (validation/, copied from ../shared/validation):
 // every check — hard and obstructed ones included — within the tolerance, and
 // the solver's own estimate never below the actual error. At 1e-6 for every
-// case (what `vfsolve validate --quick` runs), at 1e-4 and at 1e-8; refined
-// grids as listed below (1e-10: `vfsolve validate`, docs/accuracy.md).
+// case (what `vfsolve validate --quick` runs), at 1e-4 and at 1e-8; every
+// case on grids × 2 at 1e-6 and 1e-8, some on × 3 as listed below (1e-10:
+// `vfsolve validate`, docs/accuracy.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <set>
 
 #include "io/scene.h"
 #include "solver/compute.h"
@@ -20,10 +21,10 @@ namespace {
 
 using testing::expect_surface;
 
-std::vector<std::string> scenes(const std::set<std::string>& leave_out = {}) {
+std::vector<std::string> scenes() {
   std::vector<std::string> out;
   for (const auto& c : load_checks(default_validation_dir()))
-    if (!leave_out.count(c.scene) && std::find(out.begin(), out.end(), c.scene) == out.end())
+    if (std::find(out.begin(), out.end(), c.scene) == out.end())
       out.push_back(c.scene);
   return out;
 }
@@ -74,34 +75,17 @@ INSTANTIATE_TEST_SUITE_P(Shared, TightValidationCase, ::testing::ValuesIn(scenes
 // every patch pair — rim-sharing wall/disk pairs, neighbouring wall
 // patches, each patch's self-view, a refined sphere shadowing refined
 // plates, patches of concentric spheres and cylinders — inside the budget.
-// Every case at × 2 and 1e-6; at × 2 and 1e-8 all but the ones below.
-// The two concentric-cylinder cases take 60–75 s each at × 2 and 1e-8
-// (the inner cylinder's patches touching the end annuli at its rim,
-// unobstructed pairs; docs/accuracy.md), 14–17 s at 1e-6.
-const std::set<std::string> kCylinderTight = {"cases/conc_cyl_inner_to_outer.yaml",
-                                              "cases/conc_cyl_outer_to_outer.yaml"};
-// The four closed-cylinder cases are one scene with different checks, 2 s
-// each: two of them run at × 2 and 1e-8 below (kClosedCylinder: the same
-// patch pairs), the other two (cyl_base_to_base, cyl_lateral_to_base) only
-// at 1e-6.
-std::set<std::string> refined_tight_leave_out() {
-  std::set<std::string> s = kCylinderTight;
-  s.insert({"cases/cyl_base_to_base.yaml", "cases/cyl_lateral_to_base.yaml", "cases/cyl_base_to_lateral.yaml",
-            "cases/cyl_lateral_to_lateral.yaml"});
-  return s;
-}
-// The closed cylinder (touching rims, concave neighbours) also at 1e-8 and × 3.
-const std::vector<std::string> kClosedCylinder = {"cases/cyl_base_to_lateral.yaml",
-                                                  "cases/cyl_lateral_to_lateral.yaml"};
-
+// Every case at × 2, at 1e-6 and at 1e-8: the concentric cylinders take
+// 5–7 s each on one core at 1e-8 since their disk and cylinder edges are in
+// closed form (solver/line_arc_edges.h; 60–75 s before), the four
+// closed-cylinder cases (one scene, different checks) about 2 s each.
 class RefinedValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedValidationCase, GridTimes2At1e6) { expect_within(GetParam(), 1e-6, 2); }
 INSTANTIATE_TEST_SUITE_P(Shared, RefinedValidationCase, ::testing::ValuesIn(scenes()), case_name);
 
 class RefinedTightValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedTightValidationCase, GridTimes2At1e8) { expect_within(GetParam(), 1e-8, 2); }
-INSTANTIATE_TEST_SUITE_P(Shared, RefinedTightValidationCase,
-                         ::testing::ValuesIn(scenes(refined_tight_leave_out())), case_name);
+INSTANTIATE_TEST_SUITE_P(Shared, RefinedTightValidationCase, ::testing::ValuesIn(scenes()), case_name);
 
 // Concentric spheres split into 3 × 3 patches each: every pair off the
 // whole-surface paths (1–2 s each).
@@ -112,8 +96,10 @@ class RefinedSpheresCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedSpheresCase, GridTimes3At1e6) { expect_within(GetParam(), 1e-6, 3); }
 INSTANTIATE_TEST_SUITE_P(Shared, RefinedSpheresCase, ::testing::ValuesIn(kConcentricSpheres), case_name);
 
+// The closed cylinder (touching rims, concave neighbours) also at × 3.
+const std::vector<std::string> kClosedCylinder = {"cases/cyl_base_to_lateral.yaml",
+                                                  "cases/cyl_lateral_to_lateral.yaml"};
 class RefinedCylinderCase : public ::testing::TestWithParam<std::string> {};
-TEST_P(RefinedCylinderCase, GridTimes2At1e8) { expect_within(GetParam(), 1e-8, 2); }
 TEST_P(RefinedCylinderCase, GridTimes3At1e6) { expect_within(GetParam(), 1e-6, 3); }
 INSTANTIATE_TEST_SUITE_P(Shared, RefinedCylinderCase, ::testing::ValuesIn(kClosedCylinder), case_name);
 
