@@ -23,6 +23,7 @@ struct Edge {
   double u0, v0, du, dv;
   const Vec3* p;
   const Vec3* m;
+  bool line_arc;  // a segment or a circle arc: closed form (line_arc_edges.h)
 
   Vec3 at(double t) const { return shape->eval(u0 + t * du, v0 + t * dv).x; }
   // m·(R × dR/dt)/|R|², and in `noise` a bound of its round-off: R = x − p
@@ -75,7 +76,7 @@ double adaptive(const Edge& e, double a, double b, double tol, int depth, int64_
 // geometrically away from it.
 double edge_integral(const Edge& e, double tol, int64_t& evals) {
   // Segments and circle arcs (disks, cylinders, cones): in closed form.
-  if (double exact; has_line_arc_edges(*e.shape) &&
+  if (double exact; e.line_arc &&
                     line_arc_edge(*e.shape, e.u0, e.v0, e.du, e.dv, *e.p, *e.m, exact, evals))
     return exact;
   Vec3 x[kSamples + 1];
@@ -124,10 +125,11 @@ double point_to_region_contour(const Vec3& p, const Vec3& m, const Region& q, bo
   const ParamBox& b = q.box;
   // Counter-clockwise in (u, v): along u at v0, along v at u1, back along u
   // at v1, back along v at u0.
-  const Edge edges[4] = {{q.shape, b.u0, b.v0, b.du(), 0, &p, &m},
-                         {q.shape, b.u1, b.v0, 0, b.dv(), &p, &m},
-                         {q.shape, b.u1, b.v1, -b.du(), 0, &p, &m},
-                         {q.shape, b.u0, b.v1, 0, -b.dv(), &p, &m}};
+  const bool la = has_line_arc_edges(*q.shape);
+  const Edge edges[4] = {{q.shape, b.u0, b.v0, b.du(), 0, &p, &m, la},
+                         {q.shape, b.u1, b.v0, 0, b.dv(), &p, &m, la},
+                         {q.shape, b.u1, b.v1, -b.du(), 0, &p, &m, la},
+                         {q.shape, b.u0, b.v1, 0, -b.dv(), &p, &m, la}};
   const double edge_tol = 0.25 * 2 * std::numbers::pi * tol;
   double sum = 0;
   for (const Edge& e : edges) sum += edge_integral(e, edge_tol, evaluations);
@@ -138,7 +140,7 @@ double point_to_region_contour(const Vec3& p, const Vec3& m, const Region& q, bo
 
 double contour_segment(const Shape& shape, double u0, double v0, double du, double dv, const Vec3& p,
                        const Vec3& m, double tol, int64_t& evaluations) {
-  return edge_integral(Edge{&shape, u0, v0, du, dv, &p, &m}, tol, evaluations);
+  return edge_integral(Edge{&shape, u0, v0, du, dv, &p, &m, has_line_arc_edges(shape)}, tol, evaluations);
 }
 
 bool facing_part_is_phi_interval(const Region& q) {
