@@ -76,9 +76,9 @@ INSTANTIATE_TEST_SUITE_P(Shared, TightValidationCase, ::testing::ValuesIn(scenes
 // patches, each patch's self-view, a refined sphere shadowing refined
 // plates, patches of concentric spheres and cylinders — inside the budget.
 // Every case at × 2, at 1e-6 and at 1e-8: the concentric cylinders take
-// 5–7 s each on one core at 1e-8 since their disk and cylinder edges are in
-// closed form (solver/line_arc_edges.h; 60–75 s before), the four
-// closed-cylinder cases (one scene, different checks) about 2 s each.
+// about 6 s each on one core at 1e-8 since their disk and cylinder edges
+// are in closed form (solver/line_arc_edges.h; 60–75 s before), the four
+// closed-cylinder cases (one scene, different checks) under 1 s each.
 class RefinedValidationCase : public ::testing::TestWithParam<std::string> {};
 TEST_P(RefinedValidationCase, GridTimes2At1e6) { expect_within(GetParam(), 1e-6, 2); }
 INSTANTIATE_TEST_SUITE_P(Shared, RefinedValidationCase, ::testing::ValuesIn(scenes()), case_name);
