@@ -52,8 +52,8 @@ int run(const RunArgs& a) {
   if (a.drop) s.drop = *a.drop;
   refuse_unresolvable_geometry(scene, s.tolerance);
   // Refuse what cannot fit before a single patch is made.
-  const ResourceEstimate need = estimate_resources(scene, a.threads.value_or(omp_get_max_threads()),
-                                                     s.storage == Storage::sparse);
+  const ResourceEstimate need =
+      estimate_resources(scene, a.threads.value_or(omp_get_max_threads()), store_kind(scene, s));
   refuse_if_too_large(scene, need);
   if (!a.quiet && need.seconds > 60)
     fmt::print(stderr, "note: {}: {} patches: {}\n", a.scene, need.patches,

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "io/available_memory.h"
+#include "solver/packed_symmetric.h"
 #include "solver/patches.h"
 
 namespace vfs {
@@ -33,13 +34,26 @@ std::string duration_text(double s) {
 
 }  // namespace
 
-ResourceEstimate estimate_resources(const Scene& scene, int threads, bool sparse) {
+StoreKind store_kind(const Scene& scene, const SolverSettings& s) {
+  StoreKind k;
+  k.sparse = s.storage == Storage::sparse;
+  k.single = !k.sparse && s.order == 0 && s.tolerance >= kSingleToleranceFloor;
+  for (const Surface& surface : scene.surfaces) {
+    if (surface.patch_count() == 0) continue;
+    const double mean = surface.area() / surface.patch_count();
+    if (!(mean >= 0x1p10 * kSingleAreaMin && mean <= 0x1p-10 * kSingleAreaMax)) k.single = false;
+  }
+  return k;
+}
+
+ResourceEstimate estimate_resources(const Scene& scene, int threads, StoreKind store) {
   ResourceEstimate e;
-  e.sparse = sparse;
+  const bool sparse = store.sparse;
+  e.sparse = sparse, e.single = store.single;
   for (const Surface& s : scene.surfaces) e.patches += s.patch_count();
   const double n = double(e.patches);
   e.pairs = n * (n + 1) / 2;
-  e.bytes = (sparse ? 0.0 : dense_matrices_at_peak(n) * 8.0 * n * n) + kBytesPerPatch * n;
+  e.bytes = (sparse ? 0.0 : dense_matrices_at_peak(n, store.single) * 8.0 * n * n) + kBytesPerPatch * n;
   // Pairs with a curved patch: those of the curved patches with every patch.
   double curved = 0;
   for (const Surface& s : scene.surfaces)
@@ -57,7 +71,7 @@ std::string describe(const ResourceEstimate& e, int threads) {
                              format_bytes(uint64_t(std::min(e.bytes, 1.8e19))))
                : fmt::format("about {} of memory ({} dense {} x {} matrices of 8-byte entries)",
                              format_bytes(uint64_t(std::min(e.bytes, 1.8e19))),
-                             dense_matrices_at_peak(e.patches), e.patches, e.patches);
+                             dense_matrices_at_peak(e.patches, e.single), e.patches, e.patches);
   return fmt::format("{} and roughly {} on {} thread{}", memory, duration_text(e.seconds), threads,
                      threads == 1 ? "" : "s");
 }
@@ -73,7 +87,7 @@ void refuse_if_too_large(const Scene& scene, const ResourceEstimate& e) {
       "({} N x N matrices of 8-byte entries), {} available; the most are on surface '{}' "
       "(field 'patches': {} patches); use fewer patches or sparse storage (`--storage sparse`)",
       scene.path, e.patches, format_bytes(uint64_t(std::min(e.bytes, 1.8e19))),
-      dense_matrices_at_peak(e.patches), format_bytes(available), largest->name, largest->patch_count()));
+      dense_matrices_at_peak(e.patches, e.single), format_bytes(available), largest->name, largest->patch_count()));
 }
 
 }  // namespace vfs

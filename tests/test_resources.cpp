@@ -50,7 +50,9 @@ TEST_F(Resources, MemoryLimitRefusesAModestSceneAndAllowsItWhenItFits) {
   text.replace(text.find("v: [1, 0, 0]}"), 13, "v: [1, 0, 0], patches: [40, 40]}");
   const std::string scene = write("modest.yaml", text);
   const std::string out = (dir_ / "out.h5").string();
-  const CommandResult refused = vfsolve("run " + scene + " -o " + out, "VFSOLVE_MEMORY_LIMIT=50000000");
+  // At 1e-8 S is held in double: 0.8 x; at 1e-6 in float32: 0.55 x (below).
+  const CommandResult refused =
+      vfsolve("run " + scene + " -o " + out + " --tol 1e-8", "VFSOLVE_MEMORY_LIMIT=50000000");
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find("3200 patches need about 6"), std::string::npos) << refused.output;
   EXPECT_NE(refused.output.find("47.7 MiB available"), std::string::npos) << refused.output;
@@ -69,6 +71,19 @@ TEST_F(Resources, MemoryLimitRefusesAModestSceneAndAllowsItWhenItFits) {
   setenv("VFSOLVE_MEMORY_LIMIT", "50000000", 1);
   EXPECT_THROW(vfs::refuse_if_too_large(s, e), vfs::InputError);
   unsetenv("VFSOLVE_MEMORY_LIMIT");
+
+  // The default tolerance (1e-6) holds S in float32: the same run fits.
+  vfs::SolverSettings loose, tight, fixed;
+  tight.tolerance = 1e-8;
+  fixed.order = 4;
+  EXPECT_TRUE(vfs::store_kind(s, loose).single);
+  EXPECT_FALSE(vfs::store_kind(s, tight).single);
+  EXPECT_FALSE(vfs::store_kind(s, fixed).single);
+  const vfs::ResourceEstimate single = vfs::estimate_resources(s, 2, vfs::store_kind(s, loose));
+  EXPECT_NEAR(single.bytes, e.bytes - vfs::kSinglePrecisionSaving * 8.0 * 3200 * 3200, 1e6);
+  const CommandResult fits = vfsolve("run " + scene + " -o " + out, "VFSOLVE_MEMORY_LIMIT=50000000");
+  EXPECT_EQ(fits.status, 0) << fits.output;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 TEST_F(Resources, PatchCountsThatOverflowAreRefusedByTheParser) {
