@@ -7,6 +7,7 @@
 #include "solver/ball_clearance.h"
 #include "solver/contour_view.h"
 #include "solver/gauss_legendre.h"
+#include "solver/generator_contact.h"
 #include "solver/kernel.h"
 #include "solver/point_set.h"
 #include "solver/point_to_region.h"
@@ -208,10 +209,15 @@ int sinusoid_layout(const FacingSinusoid& g, const ParamBox& b) {
   if (rho <= 1e-15 * std::abs(C) || C >= rho || -C >= rho) return C > 0 ? 1 : 2;
   const double psi = std::atan2(B, A), alpha = std::acos(std::clamp(-C / rho, -1.0, 1.0));
   const double period = 2 * std::numbers::pi;
+  // A root on a box edge (to round-off) does not cross it: the silhouette
+  // of a pipe's patch that ends at its contact generator lies exactly on
+  // the edge for every plate point, and rounding put it on either side
+  // (a false kink: a third order and ×4 on every such cell).
+  const double edge = 1e-12 * period;
   const auto inside = [&](double phi) {
     const double k = std::floor((phi - b.v0) / period);
     const double t = phi - k * period;  // in [v0, v0 + 2π)
-    return t < b.v1;
+    return t > b.v0 + edge && t < b.v1 - edge;
   };
   return 4 + (inside(psi - alpha) ? 8 : 0) + (inside(psi + alpha) ? 16 : 0);
 }
@@ -342,6 +348,33 @@ void split_towards_edges(const Region& cell, const ParamBox& whole, Region& c1, 
 bool touches(const Region& r, const Region& other) {
   return distance_lower_bound(r, other) <= 0 &&
          sampled_distance(r, other) < 0.25 * std::max(r.len_u, r.len_v);
+}
+
+// Splits `r` (planar) exactly where the contact line crosses it, when the
+// line runs along one of its parameter directions (a rectangle under a pipe
+// parallel to its side): across it the outer integrand jumps or has a kink
+// that no Gauss order resolves inside a cell. False when it does not cross
+// strictly inside or is oblique.
+bool split_at_line(const Region& r, const GeneratorContact& line, Region& c1, Region& c2) {
+  const ParamBox& b = r.box;
+  const auto s = [&](double u, double v) { return line.across.dot(r.shape->eval(u, v).x - line.a); };
+  const double s00 = s(b.u0, b.v0), s10 = s(b.u1, b.v0), s01 = s(b.u0, b.v1), s11 = s(b.u1, b.v1);
+  const double eps = 1e-12 * (1 + r.radius);
+  ParamBox x = b, y = b;
+  if (std::abs(s10 - s00) <= eps && std::abs(s11 - s01) <= eps && s00 != s01) {
+    const double t = s00 / (s00 - s01);
+    if (!(t > 1e-9 && t < 1 - 1e-9)) return false;
+    x.v1 = y.v0 = b.v0 + t * b.dv();
+  } else if (std::abs(s01 - s00) <= eps && std::abs(s11 - s10) <= eps && s00 != s10) {
+    const double t = s00 / (s00 - s10);
+    if (!(t > 1e-9 && t < 1 - 1e-9)) return false;
+    x.u1 = y.u0 = b.u0 + t * b.du();
+  } else {
+    return false;
+  }
+  c1 = make_region(*r.shape, r.sign, x);
+  c2 = make_region(*r.shape, r.sign, y);
+  return true;
 }
 
 struct Recursion {
@@ -513,6 +546,30 @@ struct Recursion {
     // distance to it; rows 9.8e-7 off with estimates 2.3e-7): cells whose
     // bounds reach the other cylinder.
     if (kind == Inner::cut_facing_part) at_contact = distance_lower_bound(outer, inner) <= 0;
+    // A pipe lying on a plate, the plate outer: cut the cell at the contact
+    // line where it runs along a parameter line (a jump there when the pipe's
+    // patch ends at the contact generator; a kink otherwise), keep the cells
+    // holding an end of it within 4 : 1 (the outer integrand depends on the
+    // direction from the end there, so a thin cell beside it varies across
+    // its length on its width: graded only in u, 1-patch pipe at 1e-6 ran
+    // into the work cap with strips 750 : 1), and widen cells on the line.
+    if (kind == Inner::facing_part && outer.planar) {
+      const GeneratorContact line = generator_contact(outer, inner);
+      if (line.touching) {
+        const double slack = 1e-12 * (1 + outer.radius + line.a.norm());
+        at_contact = segment_meets_box(line.a, line.b, outer.aabb, slack);
+        Region c1, c2;
+        const auto holds = [&](const Vec3& x) { return segment_meets_box(x, x, outer.aabb, slack); };
+        const bool cut = at_contact && split_at_line(outer, line, c1, c2);
+        const bool square = !cut && at_contact && (holds(line.a) || holds(line.b)) &&
+                            std::max(outer.len_u, outer.len_v) > 4 * std::min(outer.len_u, outer.len_v);
+        if (square) split_region(outer, c1, c2);
+        if (may_split && (cut || square)) {
+          const double spent = run_contour(c1, inner, kind, 0.5 * budget, depth + 1);
+          return spent + run_contour(c2, inner, kind, std::max(budget - spent, 0.5 * budget), depth + 1);
+        }
+      }
+    }
     int n = kStartContourOrder;
     bool beyond_rule = false;  // the rule's order is above the cap
     if (!self) {
