@@ -13,6 +13,7 @@
 
 #include "io/scene.h"
 #include "solver/compute.h"
+#include "tests/cylinder_on_plane_reference.h"
 #include "tests/hard_pair_references.h"
 #include "tests/parallel_cylinder_reference.h"
 #include "tests/result_checks.h"
@@ -91,6 +92,20 @@ TEST(HardPairReferences, MatchCatalogueValues) {
   EXPECT_NEAR(double(shared_edge_plates(1, 2, 1, kPi / 2)), 0.11642630139768094, 1e-16);
   EXPECT_NEAR(double(shared_edge_plates(1, 1, 0.5L, kPi / 6)), double(shared_edge_plates(1, 1, 0.5L, kPi / 6, 32, 30)),
               1e-17);
+}
+
+// The cylinder-on-a-plane reference against the 2-D limit: a cylinder
+// (any length) on a strip 0 ≤ y ≤ b that is endless along the axis sees it
+// as in 2-D, F = atan(b/R)/(2π) (a strip element sees the cylinder at
+// R²/(R² + y²); reciprocity per unit length).
+TEST(HardPairReferences, CylinderOnAPlaneMatchesThe2DLimit) {
+  using namespace reference;
+  const LD far = 1e7L;
+  EXPECT_NEAR(double(cylinder_patch_to_floor(1, 1, 0, 2, 0, 2 * kPi, -far, far, 0, 1)), 0.125, 1e-14);
+  EXPECT_NEAR(double(cylinder_patch_to_floor(1, 1, 0, 2, 0, 2 * kPi, -far, far, -3, 3)),
+              double(std::atan(3.0L) / kPi), 1e-14);
+  EXPECT_NEAR(double(cylinder_patch_to_floor(2, 2, 0, 1, 0, 2 * kPi, -far, far, 0, 5)),
+              double(std::atan(2.5L) / (2 * kPi)), 1e-14);
 }
 
 // Inside a sphere every kernel value is 1/(4πR²): F_ij = A_j/(4πR²) for
@@ -383,6 +398,55 @@ surfaces:
       expect_patch_to_surface(r, r.first_patch[s] + k, 1 - s, facing ? V : 0, tol);
     }
 }
+// A unit cylinder along x (x from 0 to 2, default frame: φ from +y towards
+// +z, so the contact generator is φ = 270°) lying on the rectangle
+// [-1, 3] × [-3, 3] of z = 0, or lifted by `gap`; grids nh × nφ on the
+// cylinder, nx × ny on the floor. Every entry both ways against the
+// long-double reference (tests/cylinder_on_plane_reference.h; floor →
+// cylinder by reciprocity), and both surface factors. nφ = 4 puts the
+// contact on a patch edge, nφ = 2 or 3 inside a patch; ny = 2 puts it on the
+// floor's patch edge, ny = 1 or 3 inside one; nx = 2 crosses it with a
+// floor edge at x = 1.
+void expect_cylinder_on_floor(LD gap, int nh, int nf, int nx, int ny, double tol) {
+  const auto grid = [](int a, int b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; };
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: pipe, type: cylinder, center: [0, 0, )" + num(1 + gap) +
+                                       R"(], axis: [1, 0, 0], radius: 1, height: 2, patches: )" + grid(nh, nf) + R"(}
+  - {name: floor, type: rectangle, origin: [-1, -3, 0], u: [4, 0, 0], v: [0, 6, 0], patches: )" +
+                                       grid(nx, ny) + R"(}
+)",
+                                   tol);
+  expect_sane(r);
+  const LD zc = 1 + gap;
+  LD total = 0;
+  for (int a = 0; a < nh * nf; ++a) {
+    const int ih = a % nh, jf = a / nh;
+    const LD x0 = 2 * LD(ih) / nh, x1 = 2 * LD(ih + 1) / nh;
+    const LD f0 = 2 * kPi * jf / nf, f1 = 2 * kPi * (jf + 1) / nf;
+    const LD area_a = (x1 - x0) * (f1 - f0);
+    for (int b = 0; b < nx * ny; ++b) {
+      const int ix = b % nx, jy = b / nx;
+      const LD xa = -1 + 4 * LD(ix) / nx, xb = -1 + 4 * LD(ix + 1) / nx;
+      const LD ya = -3 + 6 * LD(jy) / ny, yb = -3 + 6 * LD(jy + 1) / ny;
+      const LD f = reference::cylinder_patch_to_floor(1, zc, x0, x1, f0, f1, xa, xb, ya, yb);
+      const int64_t i = r.first_patch[0] + a, j = r.first_patch[1] + b;
+      expect_entry(r, i, j, f, tol);
+      expect_entry(r, j, i, f * area_a / ((xb - xa) * (yb - ya)), tol);
+      total += f * area_a / (4 * kPi);
+    }
+  }
+  expect_surface(r, 0, 1, total, tol);
+  expect_surface(r, 1, 0, total * 4 * kPi / 24, tol);  // A_pipe / A_floor = 4π/24
+}
+TEST_P(HardPairs, CylinderAtGap1e3OverAPlate) { expect_cylinder_on_floor(1e-3L, 1, 1, 1, 1, GetParam()); }
+// Touching at 1e-6 only: 6-16 s on one core under load; at 1e-8 the
+// touching pairs reach the work cap (uncertified, 1e-5 off, estimates above
+// the error: docs/accuracy.md).
+TEST(HardPairsAt1e6, CylinderLyingOnAPlate) { expect_cylinder_on_floor(0, 1, 1, 1, 1, 1e-6); }
+TEST(HardPairsAt1e6, CylinderLyingOnAPlateContactOnPatchEdges) { expect_cylinder_on_floor(0, 2, 4, 2, 2, 1e-6); }
+TEST(HardPairsAt1e6, CylinderLyingOnAPlateContactInsidePatches) { expect_cylinder_on_floor(0, 2, 3, 2, 3, 1e-6); }
+
 // At 1e-6 only: 1-4 s on one core, 4.5 s for one patch each at 1e-8; the
 // [2, 4] grids at gap 1e-3 take 10 s at 1e-6 (docs/accuracy.md).
 TEST(HardPairsAt1e6, ParallelCylindersTouching) { expect_parallel_cylinders(2, false, 1e-6); }
