@@ -350,14 +350,15 @@ bool touches(const Region& r, const Region& other) {
          sampled_distance(r, other) < 0.25 * std::max(r.len_u, r.len_v);
 }
 
-// Splits `r` (planar) exactly where the contact line crosses it, when the
-// line runs along one of its parameter directions (a rectangle under a pipe
-// parallel to its side): across it the outer integrand jumps or has a kink
-// that no Gauss order resolves inside a cell. False when it does not cross
-// strictly inside or is oblique.
-bool split_at_line(const Region& r, const GeneratorContact& line, Region& c1, Region& c2) {
+// Splits `r` (planar) exactly where the line of its plane through `point`
+// with in-plane `normal` crosses it, when that line runs along one of its
+// parameter directions (a rectangle under a pipe parallel to its side): the
+// contact line (across it the outer integrand jumps or has a kink that no
+// Gauss order resolves inside a cell) and the traces of the pipe's end
+// planes. False when it does not cross strictly inside or is oblique.
+bool split_at_line(const Region& r, const Vec3& point, const Vec3& normal, Region& c1, Region& c2) {
   const ParamBox& b = r.box;
-  const auto s = [&](double u, double v) { return line.across.dot(r.shape->eval(u, v).x - line.a); };
+  const auto s = [&](double u, double v) { return normal.dot(r.shape->eval(u, v).x - point); };
   const double s00 = s(b.u0, b.v0), s10 = s(b.u1, b.v0), s01 = s(b.u0, b.v1), s11 = s(b.u1, b.v1);
   const double eps = 1e-12 * (1 + r.radius);
   ParamBox x = b, y = b;
@@ -560,7 +561,15 @@ struct Recursion {
         at_contact = segment_meets_box(line.a, line.b, outer.aabb, slack);
         Region c1, c2;
         const auto holds = [&](const Vec3& x) { return segment_meets_box(x, x, outer.aabb, slack); };
-        const bool cut = at_contact && split_at_line(outer, line, c1, c2);
+        // The end planes' traces (through the ends, across the line): at
+        // distance y from the line F changes within ~y²/2 of them (the strip
+        // a point sees is that high), a layer no cell straddling them
+        // resolves (a cone on a plate, ends at u = 0.19 and 0.70: cells
+        // graded to the depth limit there).
+        const Vec3 along = (line.b - line.a).normalized();
+        const bool cut = (at_contact && split_at_line(outer, line.a, line.across, c1, c2)) ||
+                         split_at_line(outer, line.a, along, c1, c2) ||
+                         split_at_line(outer, line.b, along, c1, c2);
         const bool square = !cut && at_contact && (holds(line.a) || holds(line.b)) &&
                             std::max(outer.len_u, outer.len_v) > 4 * std::min(outer.len_u, outer.len_v);
         if (square) split_region(outer, c1, c2);
