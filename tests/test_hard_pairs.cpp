@@ -406,12 +406,13 @@ surfaces:
 // cylinder by reciprocity), and both surface factors. nφ = 4 puts the
 // contact on a patch edge, nφ = 2 or 3 inside a patch; ny = 2 puts it on the
 // floor's patch edge, ny = 1 or 3 inside one; nx = 2 crosses it with a
-// floor edge at x = 1.
-void expect_cylinder_on_floor(LD gap, int nh, int nf, int nx, int ny, double tol) {
+// floor edge at x = 1. `shift` moves the cylinder along x (its ends off the
+// floor cells' dyadic points).
+void expect_cylinder_on_floor(LD gap, int nh, int nf, int nx, int ny, double tol, LD shift = 0) {
   const auto grid = [](int a, int b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; };
   const ViewFactorResult r = solve(R"(
 surfaces:
-  - {name: pipe, type: cylinder, center: [0, 0, )" + num(1 + gap) +
+  - {name: pipe, type: cylinder, center: [)" + num(shift) + ", 0, " + num(1 + gap) +
                                        R"(], axis: [1, 0, 0], radius: 1, height: 2, patches: )" + grid(nh, nf) + R"(}
   - {name: floor, type: rectangle, origin: [-1, -3, 0], u: [4, 0, 0], v: [0, 6, 0], patches: )" +
                                        grid(nx, ny) + R"(}
@@ -422,7 +423,7 @@ surfaces:
   LD total = 0;
   for (int a = 0; a < nh * nf; ++a) {
     const int ih = a % nh, jf = a / nh;
-    const LD x0 = 2 * LD(ih) / nh, x1 = 2 * LD(ih + 1) / nh;
+    const LD x0 = shift + 2 * LD(ih) / nh, x1 = shift + 2 * LD(ih + 1) / nh;
     const LD f0 = 2 * kPi * jf / nf, f1 = 2 * kPi * (jf + 1) / nf;
     const LD area_a = (x1 - x0) * (f1 - f0);
     for (int b = 0; b < nx * ny; ++b) {
@@ -446,6 +447,7 @@ TEST_P(HardPairs, CylinderAtGap1e3OverAPlate) { expect_cylinder_on_floor(1e-3L, 
 TEST(HardPairsAt1e6, CylinderLyingOnAPlate) { expect_cylinder_on_floor(0, 1, 1, 1, 1, 1e-6); }
 TEST(HardPairsAt1e6, CylinderLyingOnAPlateContactOnPatchEdges) { expect_cylinder_on_floor(0, 2, 4, 2, 2, 1e-6); }
 TEST(HardPairsAt1e6, CylinderLyingOnAPlateContactInsidePatches) { expect_cylinder_on_floor(0, 2, 3, 2, 3, 1e-6); }
+TEST(HardPairsAt1e6, CylinderLyingOnAPlateEndsOffTheGrid) { expect_cylinder_on_floor(0, 1, 1, 1, 1, 1e-6, 0.1L); }
 
 // At 1e-6 only: 1-4 s on one core, 4.5 s for one patch each at 1e-8; the
 // [2, 4] grids at gap 1e-3 take 10 s at 1e-6 (docs/accuracy.md).
