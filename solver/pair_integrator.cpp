@@ -320,6 +320,9 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
         terms[k] = point_to_region_contour(p, m, inner, kind == Inner::self, per_area * m.norm(), evals);
     }
   }
+  // Each term is |m| F(p → part of inner) ≥ 0; a contour around a sliver
+  // the point barely sees can round to −1e-18 (a cone patch on a plate cell).
+  for (double& t : terms) t = std::max(t, 0.0);
   if (parts) *parts = unresolved_parts(terms, order);
   if (kinked) *kinked = (cases_seen & (cases_seen - 1)) != 0 || layouts_differ;
   double sum = 0.0;
