@@ -449,6 +449,47 @@ TEST(HardPairsAt1e6, CylinderLyingOnAPlateContactOnPatchEdges) { expect_cylinder
 TEST(HardPairsAt1e6, CylinderLyingOnAPlateContactInsidePatches) { expect_cylinder_on_floor(0, 2, 3, 2, 3, 1e-6); }
 TEST(HardPairsAt1e6, CylinderLyingOnAPlateEndsOffTheGrid) { expect_cylinder_on_floor(0, 1, 1, 1, 1, 1e-6, 0.1L); }
 
+// A cone frustum (radii 1 and 0.5, height 2) lying on the same plate along
+// a generator: axis (cos β, 0, sin β) with sin β = k/√(1 + k²), k = −1/4, so
+// that the generator at φ = 270° (default frame: e1 = y, e2 = axis × y) lies
+// in z = 0, the base centre at height cos β. Every entry both ways and both
+// surface factors against the cone form of the reference.
+void expect_cone_on_floor(int nh, int nf, int nx, int ny, double tol) {
+  const auto grid = [](int a, int b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; };
+  const LD k = -0.25L, s = k / std::sqrt(1 + k * k), c = std::sqrt(1 - s * s);
+  const ViewFactorResult r = solve(R"(
+surfaces:
+  - {name: cone, type: cone, center: [0, 0, )" + num(c) + "], axis: [" + num(c) + ", 0, " + num(s) +
+                                       R"(], base_radius: 1, top_radius: 0.5, height: 2, patches: )" + grid(nh, nf) + R"(}
+  - {name: floor, type: rectangle, origin: [-1, -3, 0], u: [4, 0, 0], v: [0, 6, 0], patches: )" +
+                                       grid(nx, ny) + R"(}
+)",
+                                   tol);
+  expect_sane(r);
+  const reference::ConeFrame g{{0, 0, c}, {c, 0, s}, {0, 1, 0}, {-s, 0, c}, 1, k};
+  const LD w = std::sqrt(1 + k * k);
+  const LD cone_area = 2 * kPi * w * (2 + k * 2);  // 2π √(1+k²) ∫ρ dh
+  LD total = 0;
+  for (int a = 0; a < nh * nf; ++a) {
+    const LD h0 = 2 * LD(a % nh) / nh, h1 = 2 * LD(a % nh + 1) / nh;
+    const LD f0 = 2 * kPi * (a / nh) / nf, f1 = 2 * kPi * (a / nh + 1) / nf;
+    const LD area_a = (f1 - f0) * w * (h1 - h0 + k * (h1 * h1 - h0 * h0) / 2);
+    for (int b = 0; b < nx * ny; ++b) {
+      const LD xa = -1 + 4 * LD(b % nx) / nx, xb = -1 + 4 * LD(b % nx + 1) / nx;
+      const LD ya = -3 + 6 * LD(b / nx) / ny, yb = -3 + 6 * LD(b / nx + 1) / ny;
+      const LD f = reference::cone_patch_to_floor(g, h0, h1, f0, f1, xa, xb, ya, yb);
+      const int64_t i = r.first_patch[0] + a, j = r.first_patch[1] + b;
+      expect_entry(r, i, j, f, tol);
+      expect_entry(r, j, i, f * area_a / ((xb - xa) * (yb - ya)), tol);
+      total += f * area_a / cone_area;
+    }
+  }
+  expect_surface(r, 0, 1, total, tol);
+  expect_surface(r, 1, 0, total * cone_area / 24, tol);
+}
+TEST(HardPairsAt1e6, ConeLyingOnAPlate) { expect_cone_on_floor(1, 1, 1, 1, 1e-6); }
+TEST(HardPairsAt1e6, ConeLyingOnAPlateWithPatchGrids) { expect_cone_on_floor(2, 4, 2, 3, 1e-6); }
+
 // At 1e-6 only: 1-4 s on one core, 4.5 s for one patch each at 1e-8; the
 // [2, 4] grids at gap 1e-3 take 10 s at 1e-6 (docs/accuracy.md).
 TEST(HardPairsAt1e6, ParallelCylindersTouching) { expect_parallel_cylinders(2, false, 1e-6); }
