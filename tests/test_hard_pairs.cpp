@@ -441,13 +441,10 @@ surfaces:
   expect_surface(r, 1, 0, total * 4 * kPi / 24, tol);  // A_pipe / A_floor = 4π/24
 }
 TEST_P(HardPairs, CylinderAtGap1e3OverAPlate) { expect_cylinder_on_floor(1e-3L, 1, 1, 1, 1, GetParam()); }
-// Touching at 1e-6 only: 6-16 s on one core under load; at 1e-8 the
-// touching pairs reach the work cap (uncertified, 1e-5 off, estimates above
-// the error: docs/accuracy.md).
-TEST(HardPairsAt1e6, CylinderLyingOnAPlate) { expect_cylinder_on_floor(0, 1, 1, 1, 1, 1e-6); }
-TEST(HardPairsAt1e6, CylinderLyingOnAPlateContactOnPatchEdges) { expect_cylinder_on_floor(0, 2, 4, 2, 2, 1e-6); }
-TEST(HardPairsAt1e6, CylinderLyingOnAPlateContactInsidePatches) { expect_cylinder_on_floor(0, 2, 3, 2, 3, 1e-6); }
-TEST(HardPairsAt1e6, CylinderLyingOnAPlateEndsOffTheGrid) { expect_cylinder_on_floor(0, 1, 1, 1, 1, 1e-6, 0.1L); }
+TEST_P(HardPairs, CylinderLyingOnAPlate) { expect_cylinder_on_floor(0, 1, 1, 1, 1, GetParam()); }
+TEST_P(HardPairs, CylinderLyingOnAPlateContactOnPatchEdges) { expect_cylinder_on_floor(0, 2, 4, 2, 2, GetParam()); }
+TEST_P(HardPairs, CylinderLyingOnAPlateContactInsidePatches) { expect_cylinder_on_floor(0, 2, 3, 2, 3, GetParam()); }
+TEST_P(HardPairs, CylinderLyingOnAPlateEndsOffTheGrid) { expect_cylinder_on_floor(0, 1, 1, 1, 1, GetParam(), 0.1L); }
 
 // A cone frustum (radii 1 and 0.5, height 2) lying on the same plate along
 // a generator: axis (cos β, 0, sin β) with sin β = k/√(1 + k²), k = −1/4, so
@@ -487,8 +484,8 @@ surfaces:
   expect_surface(r, 0, 1, total, tol);
   expect_surface(r, 1, 0, total * cone_area / 24, tol);
 }
-TEST(HardPairsAt1e6, ConeLyingOnAPlate) { expect_cone_on_floor(1, 1, 1, 1, 1e-6); }
-TEST(HardPairsAt1e6, ConeLyingOnAPlateWithPatchGrids) { expect_cone_on_floor(2, 4, 2, 3, 1e-6); }
+TEST_P(HardPairs, ConeLyingOnAPlate) { expect_cone_on_floor(1, 1, 1, 1, GetParam()); }
+TEST_P(HardPairs, ConeLyingOnAPlateWithPatchGrids) { expect_cone_on_floor(2, 4, 2, 3, GetParam()); }
 
 // At 1e-6 only: 1-4 s on one core, 4.5 s for one patch each at 1e-8; the
 // [2, 4] grids at gap 1e-3 take 10 s at 1e-6 (docs/accuracy.md).
