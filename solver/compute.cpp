@@ -267,7 +267,10 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
       std::vector<double> d(size_t(n), 1.0);
       if (scale) c = closure_scaling(S, area, s_sums, f_sums, d);
       PackedViewFactors packed(n, S.upper, std::move(d), area);
-      if (!scale) f_sums = row_sums(packed);
+      if (!scale) {  // d = 1: Σ_j F_ij = Σ_j S_ij / A_i, known
+        f_sums.resize(size_t(n));
+        for (int i = 0; i < n; ++i) f_sums[size_t(i)] = s_sums[size_t(i)] / area[size_t(i)];
+      }
       return packed;
     } else {
       if (scale) c = closure_view_factors(S, area, s_sums, f_sums);

@@ -130,44 +130,24 @@ Eigen::VectorXd times(const PackedSymmetricOf<T>& S, const Eigen::VectorXd& x) {
   return upper_times(S.n, [&](int64_t r) { return S.row(r); }, x);
 }
 
-// Full-row sums of a symmetric matrix held packed, Σ_j value(i, j, S_ij),
-// the terms of each row added in increasing j as over a dense row — so the
-// sums are bit for bit those of the mirrored matrix, for any thread count.
-// Columns are cut into fixed strips, one thread each: the strip's rows get
-// their terms j < i from the packed rows j above (one run of the strip's
-// width each, j = 0, 1, ... in order), then their own packed rows. Each
-// strip reads its share of the triangle twice; no column walk.
-template <class Row, class Value>
-std::vector<double> packed_row_sums(int64_t n, Row&& row_of, Value&& value) {
-  constexpr int64_t kStrip = 256;
-  const int64_t strips = (n + kStrip - 1) / kStrip;
-  std::vector<double> acc(size_t(n), 0.0);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int64_t t = 0; t < strips; ++t) {
-    const int64_t c0 = t * kStrip, c1 = std::min(n, c0 + kStrip);
-    double* a = acc.data();
-    for (int64_t r = 0; r < c1; ++r) {
-      const auto* row = row_of(r);
-      for (int64_t i = std::max(c0, r + 1); i < c1; ++i) a[i] += value(i, r, double(row[i]));
-      if (r < c0) continue;
-      double s = a[r];
-      for (int64_t j = r; j < n; ++j) s += value(r, j, double(row[j]));
-      a[r] = s;
-    }
-  }
-  return acc;
-}
-
+// Full-row sums of a symmetric matrix held packed: S·1 from the upper
+// triangle (upper_times: vectorised, fixed blocks, the same for any thread
+// count); for F = diag(1/A) D S D, Σ_j F_ij = d_i (S d)_i / A_i.
 template <class T>
 std::vector<double> packed_sums(const PackedSymmetricOf<T>& S) {
-  return packed_row_sums(S.n, [&](int64_t r) { return S.row(r); },
-                         [](int64_t, int64_t, double v) { return v; });
+  const Eigen::VectorXd s = times(S, Eigen::VectorXd::Ones(S.n));
+  return {s.data(), s.data() + s.size()};
 }
 std::vector<double> packed_sums(const PackedViewFactors& F) {
-  return F.with_upper([&](const auto* s) {
-    return packed_row_sums(F.size(), [&](int64_t r) { return s + packed_base(F.size(), r); },
-                           [&](int64_t i, int64_t j, double v) { return F.from_exchange(i, j, v); });
+  const int64_t n = F.size();
+  const std::vector<double>& d = F.scaling();
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(d.data(), Eigen::Index(n));
+  const Eigen::VectorXd Sd = F.with_upper([&](const auto* s) {
+    return upper_times(n, [&](int64_t r) { return s + packed_base(n, r); }, x);
   });
+  std::vector<double> f(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) f[size_t(i)] = d[size_t(i)] * Sd[i] * F.inverse_area(i);
+  return f;
 }
 
 constexpr double kClosureTarget = 1e-14;  // every |d_i (S d)_i / A_i − 1| below this

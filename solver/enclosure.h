@@ -30,7 +30,8 @@ std::vector<double> exchange_to_view_factors_summed(SparseRowMatrix& S, const st
 std::vector<double> row_sums(const RowMatrix& M);
 std::vector<double> row_sums(const SparseRowMatrix& M);
 // Packed (solver/packed_symmetric.h, io/packed_view_factors.h): Σ over the
-// whole row, the terms in the same order as over the mirrored dense row.
+// whole row from the upper triangle, in fixed blocks (the same for any
+// thread count; not the bits of a sum over the mirrored dense row).
 std::vector<double> row_sums(const PackedSymmetric& S);
 std::vector<double> row_sums(const PackedSymmetricSingle& S);
 std::vector<double> row_sums(const PackedViewFactors& F);

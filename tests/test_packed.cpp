@@ -74,9 +74,9 @@ TEST(PackedRows, EveryBlockOfRowsIsTheMirroredMatrix) {
     for (int64_t j = 0; j < n; ++j) ASSERT_EQ(dense(i, j), F(i, j));
 }
 
-// Σ_j over the whole row in increasing j, as over the mirrored matrix: the
-// same bits, for any thread count (n spans several column strips).
-TEST(PackedRows, RowSumsAddEachRowInColumnOrder) {
+// Σ_j over the whole row, against the sum over the mirrored matrix, and the
+// same bits for any thread count (n spans several row blocks).
+TEST(PackedRows, RowSumsAreTheWholeRowsForAnyThreadCount) {
   const int64_t n = 601;
   const Symmetric x = random_symmetric(n, 2);
   const PackedViewFactors F(n, x.packed.upper, x.d, x.area);
@@ -87,10 +87,16 @@ TEST(PackedRows, RowSumsAddEachRowInColumnOrder) {
     s_ref[size_t(i)] = s, f_ref[size_t(i)] = f;
   }
   const int threads = omp_get_max_threads();
-  for (int t : {1, 2, 3}) {
+  omp_set_num_threads(1);
+  const std::vector<double> s1 = row_sums(x.packed), f1 = row_sums(F);
+  for (int64_t i = 0; i < n; ++i) {
+    EXPECT_NEAR(s1[size_t(i)], s_ref[size_t(i)], 1e-13 * std::abs(s_ref[size_t(i)])) << i;
+    EXPECT_NEAR(f1[size_t(i)], f_ref[size_t(i)], 1e-13 * std::abs(f_ref[size_t(i)])) << i;
+  }
+  for (int t : {2, 3}) {
     omp_set_num_threads(t);
-    EXPECT_EQ(row_sums(x.packed), s_ref) << t << " threads";
-    EXPECT_EQ(row_sums(F), f_ref) << t << " threads";
+    EXPECT_EQ(row_sums(x.packed), s1) << t << " threads";
+    EXPECT_EQ(row_sums(F), f1) << t << " threads";
   }
   omp_set_num_threads(threads);
 }
@@ -333,7 +339,7 @@ TEST_F(PackedResult, AFloatPackedResultWritesItsValuesAsDoubles) {
       ASSERT_EQ(back.view_factors(i, j), r.F(i, j));
       s += r.F(i, j);
     }
-    EXPECT_EQ(sums[size_t(i)], s) << i;
+    EXPECT_NEAR(sums[size_t(i)], s, 1e-14 * std::abs(s)) << i;
   }
 }
 
