@@ -21,6 +21,7 @@
 
 #include "io/scene.h"
 #include "solver/compute.h"
+#include "tests/sphere_in_cube_case.h"
 #include "tests/sphere_patch_polygon_reference.h"
 
 using namespace vfs;
@@ -42,22 +43,17 @@ int main(int argc, char** argv) {
   opt.solver.enforce = Enforce::none;
   opt.threads = 1;
   const ViewFactorResult r = compute_view_factors(scene, opt);
-  // The case files' numbers (the cube's as in tests/test_certified_entries.cpp;
-  // the square's sphere has the default frame, axis z and e1 x).
-  const LD pi = std::numbers::pi_v<LD>, R = square ? 1.0L : 0.5L;
-  const LDv c = square ? LDv{0, 0, 6} : LDv{-0.08L, 3.192L, -2.144L};
-  const LDv axis = square ? LDv{0, 0, 1} : LDv{0.8L, 0.48L, -0.36L};
-  const LDv e1 = square ? LDv{1, 0, 0} : LDv{-0.36L, 0.864L, 0.352L};
+  // The case files' numbers (the cube's in tests/sphere_in_cube_case.h; the
+  // square's sphere has the default frame, axis z and e1 x).
+  namespace cube = reference::sphere_in_cube;
+  const LD pi = std::numbers::pi_v<LD>, R = square ? 1.0L : cube::kRadius;
+  const LDv c = square ? LDv{0, 0, 6} : cube::kCenter;
+  const LDv axis = square ? LDv{0, 0, 1} : cube::kAxis;
+  const LDv e1 = square ? LDv{1, 0, 0} : cube::kRef;
   const LDv e2 = reference::cross(axis, e1);
-  struct Face { LDv o, u, v; };
-  const Face cube[6] = {{{-1, 2, -3}, {-0.72L, 1.728L, 0.704L}, {0.96L, -0.304L, 1.728L}},
-                         {{0.6L, 2.96L, -3.72L}, {0.96L, -0.304L, 1.728L}, {-0.72L, 1.728L, 0.704L}},
-                         {{-1, 2, -3}, {0.96L, -0.304L, 1.728L}, {1.6L, 0.96L, -0.72L}},
-                         {{-1.72L, 3.728L, -2.296L}, {1.6L, 0.96L, -0.72L}, {0.96L, -0.304L, 1.728L}},
-                         {{-1, 2, -3}, {1.6L, 0.96L, -0.72L}, {-0.72L, 1.728L, 0.704L}},
-                         {{-0.04L, 1.696L, -1.272L}, {-0.72L, 1.728L, 0.704L}, {1.6L, 0.96L, -0.72L}}};
+  using Face = cube::Face;
   const Face plate[1] = {{{-3, -3, 0}, {6, 0, 0}, {0, 6, 0}}};
-  const Face* faces = square ? plate : cube;
+  const Face* faces = square ? plate : cube::kFaces;
   const int nfaces = square ? 1 : 6;
   const LD face_area = square ? 36 : 4;
   int over = 0;

@@ -12,6 +12,7 @@
 
 #include "io/scene.h"
 #include "solver/compute.h"
+#include "tests/sphere_in_cube_case.h"
 #include "tests/sphere_patch_polygon_reference.h"
 
 namespace vfs {
@@ -41,18 +42,12 @@ TEST(HardPairEntries, SphereInACubeTimesTwoEveryEntryWithinItsEstimate) {
   ASSERT_EQ(r.patch_count.size(), 7u);
 
   // The case file's numbers (sphere first, then the faces in file order).
-  const LD pi = std::numbers::pi_v<LD>, R = 0.5L;
-  const LDv c = {-0.08L, 3.192L, -2.144L}, axis = {0.8L, 0.48L, -0.36L}, ref = {-0.36L, 0.864L, 0.352L};
-  // The sphere's frame (e1 = ref, already ⟂ axis and unit; e2 = axis × e1).
+  namespace cube = reference::sphere_in_cube;
+  const LD pi = std::numbers::pi_v<LD>, R = cube::kRadius;
+  const LDv c = cube::kCenter, axis = cube::kAxis, ref = cube::kRef;
   ASSERT_LT(std::abs(reference::dot(ref, axis)), 1e-15L);
   const LDv e1 = ref, e2 = reference::cross(axis, e1);
-  struct Face { LDv o, u, v; };
-  const Face faces[6] = {{{-1, 2, -3}, {-0.72L, 1.728L, 0.704L}, {0.96L, -0.304L, 1.728L}},
-                         {{0.6L, 2.96L, -3.72L}, {0.96L, -0.304L, 1.728L}, {-0.72L, 1.728L, 0.704L}},
-                         {{-1, 2, -3}, {0.96L, -0.304L, 1.728L}, {1.6L, 0.96L, -0.72L}},
-                         {{-1.72L, 3.728L, -2.296L}, {1.6L, 0.96L, -0.72L}, {0.96L, -0.304L, 1.728L}},
-                         {{-1, 2, -3}, {1.6L, 0.96L, -0.72L}, {-0.72L, 1.728L, 0.704L}},
-                         {{-0.04L, 1.696L, -1.272L}, {-0.72L, 1.728L, 0.704L}, {1.6L, 0.96L, -0.72L}}};
+  const auto& faces = cube::kFaces;
   const LD face_patch_area = 4.0L / (kGrid * kGrid);
 
   LD to_z0 = 0;  // F(sphere → z0), exactly 1/6: a check of the reference

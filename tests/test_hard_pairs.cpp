@@ -322,6 +322,9 @@ TEST(HardPairsAt1e6, SphereAtGap1e3OverADiskWithPatchGrids) {
   expect_sphere_over_disk_grids(3, 5, 2, 3, 1e-3, 1e-6);
 }
 
+// "[a, b]", a scene's patch grid.
+std::string grid(int a, int b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; }
+
 // Two spheres touching or nearly touching (radii 1 and r2, centres D apart
 // along x), each with a [nu, nv] grid. `pole`: both axes along x, so the
 // contact is at a pole and each θ band of one sphere sends the same share
@@ -331,12 +334,12 @@ TEST(HardPairsAt1e6, SphereAtGap1e3OverADiskWithPatchGrids) {
 // integral in direction space (tests/sphere_pair_reference.h).
 void expect_two_spheres(LD r2, LD D, bool pole, int nu, int nv, double tol) {
   const std::string axes = pole ? "axis: [1, 0, 0], ref: [0, 1, 0]" : "axis: [0, 0, 1], ref: [1, 0, 0]";
-  const std::string grid = "[" + std::to_string(nu) + ", " + std::to_string(nv) + "]";
+  const std::string patches = grid(nu, nv);
   const ViewFactorResult r = solve(R"(
 surfaces:
-  - {name: a, type: sphere, center: [0, 0, 0], radius: 1, )" + axes + ", patches: " + grid + R"(}
+  - {name: a, type: sphere, center: [0, 0, 0], radius: 1, )" + axes + ", patches: " + patches + R"(}
   - {name: b, type: sphere, center: [)" + num(D) + ", 0, 0], radius: " + num(r2) + ", " + axes +
-                                       ", patches: " + grid + R"(}
+                                       ", patches: " + patches + R"(}
 )",
                                    tol);
   expect_sane(r);
@@ -398,6 +401,36 @@ surfaces:
       expect_patch_to_surface(r, r.first_patch[s] + k, 1 - s, facing ? V : 0, tol);
     }
 }
+
+// A body (one scene line, `patches` patches) lying on the 4 × 6 floor of
+// [nx, ny] patches: every entry both ways and both surface factors against
+// ref(a, xa, xb, ya, yb), body patch a → floor cell [xa, xb] × [ya, yb];
+// area(a) is patch a's area, `body_area` the whole body's.
+template <class Ref, class Area>
+void expect_body_on_floor(const std::string& body, int patches, LD body_area, int nx, int ny, double tol,
+                          Ref&& ref, Area&& area) {
+  const ViewFactorResult r = solve("surfaces:\n  - " + body +
+                                       "\n  - {name: floor, type: rectangle, origin: [-1, -3, 0], u: [4, 0, 0], "
+                                       "v: [0, 6, 0], patches: " + grid(nx, ny) + "}\n",
+                                   tol);
+  expect_sane(r);
+  LD total = 0;
+  for (int a = 0; a < patches; ++a) {
+    const LD area_a = area(a);
+    for (int b = 0; b < nx * ny; ++b) {
+      const LD xa = -1 + 4 * LD(b % nx) / nx, xb = -1 + 4 * LD(b % nx + 1) / nx;
+      const LD ya = -3 + 6 * LD(b / nx) / ny, yb = -3 + 6 * LD(b / nx + 1) / ny;
+      const LD f = ref(a, xa, xb, ya, yb);
+      const int64_t i = r.first_patch[0] + a, j = r.first_patch[1] + b;
+      expect_entry(r, i, j, f, tol);
+      expect_entry(r, j, i, f * area_a / ((xb - xa) * (yb - ya)), tol);
+      total += f * area_a / body_area;
+    }
+  }
+  expect_surface(r, 0, 1, total, tol);
+  expect_surface(r, 1, 0, total * body_area / 24, tol);  // the floor's area is 24
+}
+
 // A unit cylinder along x (x from 0 to 2, default frame: φ from +y towards
 // +z, so the contact generator is φ = 270°) lying on the rectangle
 // [-1, 3] × [-3, 3] of z = 0, or lifted by `gap`; grids nh × nφ on the
@@ -409,36 +442,19 @@ surfaces:
 // floor edge at x = 1. `shift` moves the cylinder along x (its ends off the
 // floor cells' dyadic points).
 void expect_cylinder_on_floor(LD gap, int nh, int nf, int nx, int ny, double tol, LD shift = 0) {
-  const auto grid = [](int a, int b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; };
-  const ViewFactorResult r = solve(R"(
-surfaces:
-  - {name: pipe, type: cylinder, center: [)" + num(shift) + ", 0, " + num(1 + gap) +
-                                       R"(], axis: [1, 0, 0], radius: 1, height: 2, patches: )" + grid(nh, nf) + R"(}
-  - {name: floor, type: rectangle, origin: [-1, -3, 0], u: [4, 0, 0], v: [0, 6, 0], patches: )" +
-                                       grid(nx, ny) + R"(}
-)",
-                                   tol);
-  expect_sane(r);
   const LD zc = 1 + gap;
-  LD total = 0;
-  for (int a = 0; a < nh * nf; ++a) {
-    const int ih = a % nh, jf = a / nh;
-    const LD x0 = shift + 2 * LD(ih) / nh, x1 = shift + 2 * LD(ih + 1) / nh;
-    const LD f0 = 2 * kPi * jf / nf, f1 = 2 * kPi * (jf + 1) / nf;
-    const LD area_a = (x1 - x0) * (f1 - f0);
-    for (int b = 0; b < nx * ny; ++b) {
-      const int ix = b % nx, jy = b / nx;
-      const LD xa = -1 + 4 * LD(ix) / nx, xb = -1 + 4 * LD(ix + 1) / nx;
-      const LD ya = -3 + 6 * LD(jy) / ny, yb = -3 + 6 * LD(jy + 1) / ny;
-      const LD f = reference::cylinder_patch_to_floor(1, zc, x0, x1, f0, f1, xa, xb, ya, yb);
-      const int64_t i = r.first_patch[0] + a, j = r.first_patch[1] + b;
-      expect_entry(r, i, j, f, tol);
-      expect_entry(r, j, i, f * area_a / ((xb - xa) * (yb - ya)), tol);
-      total += f * area_a / (4 * kPi);
-    }
-  }
-  expect_surface(r, 0, 1, total, tol);
-  expect_surface(r, 1, 0, total * 4 * kPi / 24, tol);  // A_pipe / A_floor = 4π/24
+  // Patch a: x in [x0, x1] (a % nh), φ in [f0, f1] (a / nh); area (x1 − x0)(f1 − f0).
+  const auto x_of = [&](int k) { return shift + 2 * LD(k) / nh; };
+  const auto f_of = [&](int k) { return 2 * kPi * k / nf; };
+  expect_body_on_floor(
+      "{name: pipe, type: cylinder, center: [" + num(shift) + ", 0, " + num(zc) +
+          "], axis: [1, 0, 0], radius: 1, height: 2, patches: " + grid(nh, nf) + "}",
+      nh * nf, 4 * kPi, nx, ny, tol,
+      [&](int a, LD xa, LD xb, LD ya, LD yb) {
+        return reference::cylinder_patch_to_floor(1, zc, x_of(a % nh), x_of(a % nh + 1), f_of(a / nh),
+                                                  f_of(a / nh + 1), xa, xb, ya, yb);
+      },
+      [&](int a) { return (x_of(a % nh + 1) - x_of(a % nh)) * (f_of(a / nh + 1) - f_of(a / nh)); });
 }
 TEST_P(HardPairs, CylinderAtGap1e3OverAPlate) { expect_cylinder_on_floor(1e-3L, 1, 1, 1, 1, GetParam()); }
 TEST_P(HardPairs, CylinderLyingOnAPlate) { expect_cylinder_on_floor(0, 1, 1, 1, 1, GetParam()); }
@@ -452,37 +468,24 @@ TEST_P(HardPairs, CylinderLyingOnAPlateEndsOffTheGrid) { expect_cylinder_on_floo
 // in z = 0, the base centre at height cos β. Every entry both ways and both
 // surface factors against the cone form of the reference.
 void expect_cone_on_floor(int nh, int nf, int nx, int ny, double tol) {
-  const auto grid = [](int a, int b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; };
   const LD k = -0.25L, s = k / std::sqrt(1 + k * k), c = std::sqrt(1 - s * s);
-  const ViewFactorResult r = solve(R"(
-surfaces:
-  - {name: cone, type: cone, center: [0, 0, )" + num(c) + "], axis: [" + num(c) + ", 0, " + num(s) +
-                                       R"(], base_radius: 1, top_radius: 0.5, height: 2, patches: )" + grid(nh, nf) + R"(}
-  - {name: floor, type: rectangle, origin: [-1, -3, 0], u: [4, 0, 0], v: [0, 6, 0], patches: )" +
-                                       grid(nx, ny) + R"(}
-)",
-                                   tol);
-  expect_sane(r);
   const reference::ConeFrame g{{0, 0, c}, {c, 0, s}, {0, 1, 0}, {-s, 0, c}, 1, k};
   const LD w = std::sqrt(1 + k * k);
   const LD cone_area = 2 * kPi * w * (2 + k * 2);  // 2π √(1+k²) ∫ρ dh
-  LD total = 0;
-  for (int a = 0; a < nh * nf; ++a) {
-    const LD h0 = 2 * LD(a % nh) / nh, h1 = 2 * LD(a % nh + 1) / nh;
-    const LD f0 = 2 * kPi * (a / nh) / nf, f1 = 2 * kPi * (a / nh + 1) / nf;
-    const LD area_a = (f1 - f0) * w * (h1 - h0 + k * (h1 * h1 - h0 * h0) / 2);
-    for (int b = 0; b < nx * ny; ++b) {
-      const LD xa = -1 + 4 * LD(b % nx) / nx, xb = -1 + 4 * LD(b % nx + 1) / nx;
-      const LD ya = -3 + 6 * LD(b / nx) / ny, yb = -3 + 6 * LD(b / nx + 1) / ny;
-      const LD f = reference::cone_patch_to_floor(g, h0, h1, f0, f1, xa, xb, ya, yb);
-      const int64_t i = r.first_patch[0] + a, j = r.first_patch[1] + b;
-      expect_entry(r, i, j, f, tol);
-      expect_entry(r, j, i, f * area_a / ((xb - xa) * (yb - ya)), tol);
-      total += f * area_a / cone_area;
-    }
-  }
-  expect_surface(r, 0, 1, total, tol);
-  expect_surface(r, 1, 0, total * cone_area / 24, tol);
+  const auto h_of = [&](int m) { return 2 * LD(m) / nh; };
+  const auto f_of = [&](int m) { return 2 * kPi * m / nf; };
+  expect_body_on_floor(
+      "{name: cone, type: cone, center: [0, 0, " + num(c) + "], axis: [" + num(c) + ", 0, " + num(s) +
+          "], base_radius: 1, top_radius: 0.5, height: 2, patches: " + grid(nh, nf) + "}",
+      nh * nf, cone_area, nx, ny, tol,
+      [&](int a, LD xa, LD xb, LD ya, LD yb) {
+        return reference::cone_patch_to_floor(g, h_of(a % nh), h_of(a % nh + 1), f_of(a / nh),
+                                              f_of(a / nh + 1), xa, xb, ya, yb);
+      },
+      [&](int a) {
+        const LD h0 = h_of(a % nh), h1 = h_of(a % nh + 1);
+        return (f_of(a / nh + 1) - f_of(a / nh)) * w * (h1 - h0 + k * (h1 * h1 - h0 * h0) / 2);
+      });
 }
 TEST_P(HardPairs, ConeLyingOnAPlate) { expect_cone_on_floor(1, 1, 1, 1, GetParam()); }
 TEST_P(HardPairs, ConeLyingOnAPlateWithPatchGrids) { expect_cone_on_floor(2, 4, 2, 3, GetParam()); }

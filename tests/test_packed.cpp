@@ -147,6 +147,23 @@ TEST(PackedResiduals, AreThoseOfTheMatrix) {
   EXPECT_EQ(a.worst_closure_row, b.worst_closure_row);
 }
 
+// A result of one surface over x's patches, without its view factors.
+ViewFactorResult one_surface_result(const Symmetric& x) {
+  const int64_t n = int64_t(x.area.size());
+  ViewFactorResult r;
+  r.scene_text = "packed\n";
+  r.surface_names = {"all"};
+  r.surface_area = {1.0};
+  r.first_patch = {0};
+  r.patch_count = {n};
+  r.patch_surface.assign(size_t(n), 0);
+  r.patch_area = x.area;
+  r.patch_centroid = RowMatrix::Zero(n, 3);
+  r.patch_normal = RowMatrix::Zero(n, 3);
+  r.surface_view_factors = RowMatrix::Zero(1, 1);
+  return r;
+}
+
 class PackedResult : public testing::ScratchDir {};
 
 // A packed result written and read back is the matrix of its F_ij, in each
@@ -154,17 +171,7 @@ class PackedResult : public testing::ScratchDir {};
 TEST_F(PackedResult, WritesTheMirroredMatrixInEveryLayout) {
   for (int64_t n : {20, 150, 300}) {
     const Symmetric x = random_symmetric(n, unsigned(n));
-    ViewFactorResult r;
-    r.scene_text = "packed\n";
-    r.surface_names = {"all"};
-    r.surface_area = {1.0};
-    r.first_patch = {0};
-    r.patch_count = {n};
-    r.patch_surface.assign(size_t(n), 0);
-    r.patch_area = x.area;
-    r.patch_centroid = RowMatrix::Zero(n, 3);
-    r.patch_normal = RowMatrix::Zero(n, 3);
-    r.surface_view_factors = RowMatrix::Zero(1, 1);
+    ViewFactorResult r = one_surface_result(x);
     r.view_factors_packed = PackedViewFactors(n, x.packed.upper, x.d, x.area);
     const std::string file = path("p" + std::to_string(n) + ".h5");
     write_result(file, r);
@@ -310,17 +317,7 @@ TEST_F(PackedResult, AFloatPackedResultWritesItsValuesAsDoubles) {
   const Symmetric x = random_symmetric(n, 7);
   std::shared_ptr<float[]> single(new float[size_t(packed_size(n))]);
   for (int64_t k = 0; k < packed_size(n); ++k) single[k] = float(x.packed.upper[k]);
-  ViewFactorResult r;
-  r.scene_text = "packed\n";
-  r.surface_names = {"all"};
-  r.surface_area = {1.0};
-  r.first_patch = {0};
-  r.patch_count = {n};
-  r.patch_surface.assign(size_t(n), 0);
-  r.patch_area = x.area;
-  r.patch_centroid = RowMatrix::Zero(n, 3);
-  r.patch_normal = RowMatrix::Zero(n, 3);
-  r.surface_view_factors = RowMatrix::Zero(1, 1);
+  ViewFactorResult r = one_surface_result(x);
   r.view_factors_packed = PackedViewFactors(n, std::shared_ptr<const float[]>(single), x.d, x.area);
   r.exchange_precision_bits = 32;
   EXPECT_TRUE(r.view_factors_packed.single_precision());
