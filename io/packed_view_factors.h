@@ -52,8 +52,8 @@ class PackedViewFactors {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dense() const;
 
   bool single_precision() const { return bool(single_); }  // S held as float
-  const std::vector<double>& scaling() const { return d_; }
-  double inverse_area(int64_t i) const { return inv_[size_t(i)]; }  // 1 / A_i  // d (all 1: no scaling)
+  const std::vector<double>& scaling() const { return d_; }  // d (all 1: no scaling)
+  double inverse_area(int64_t i) const { return inv_[size_t(i)]; }  // 1 / A_i
   // F_ij from the stored S_ij = v. The same expression, in the same order,
   // as the in-place S → F pass it replaces (closure: v (d_i d_j) / A_i;
   // without: d = 1), so F is bit-identical to what that pass wrote.

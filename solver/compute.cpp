@@ -103,7 +103,9 @@ void drop_small(Store& store, const std::vector<double>& area, double threshold,
     update_row(S, i, [&](int64_t j, double v) {
       return (j < i && v != 0.0 && v / area[i] < threshold && v / area[j] < threshold) ? 0.0 : v;
     });
-  for (const Dropped& d : dropped) store.add_error(d.i, d.j, d.s);
+  // A dropped entry's error is its stored value, which a float store holds
+  // to within its rounding of the assembled one.
+  for (const Dropped& d : dropped) store.add_error(d.i, d.j, d.s * (1 + Store::kStoredRounding));
   r.dropped_entries = int64_t(dropped.size()) * 2;
   for (const Dropped& d : dropped) r.dropped_entries -= d.i == d.j ? 1 : 0;
   r.drop_threshold = threshold;
@@ -383,8 +385,12 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
 
 }  // namespace
 
+bool single_precision_allowed(const SolverSettings& s) {
+  return s.storage == Storage::dense && s.order == 0 && s.tolerance >= kSingleToleranceFloor;
+}
+
 bool dense_single_precision(const SolverSettings& s, const std::vector<double>& area) {
-  if (s.order != 0 || !(s.tolerance >= kSingleToleranceFloor)) return false;
+  if (!single_precision_allowed(s)) return false;
   for (double a : area)
     if (!(a >= kSingleAreaMin && a <= kSingleAreaMax)) return false;
   return true;

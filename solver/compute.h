@@ -72,5 +72,7 @@ ViewFactorResult compute_view_factors(const Scene& scene, const ComputeOptions& 
 // most tol / 16) and every patch area in [2^-60, 2^60]. The estimates
 // include the rounding; the written F is float64 either way.
 bool dense_single_precision(const SolverSettings& s, const std::vector<double>& area);
+// Its part that the settings decide (dense, order 0, the tolerance).
+bool single_precision_allowed(const SolverSettings& s);
 
 }  // namespace vfs

@@ -45,10 +45,9 @@ template <class T>
 ErrorRows DenseExchangeOf<T>::error_rows(const std::vector<double>& area) const {
   // Blocks of about equal triangle area; each sums its rows' mirrored
   // entries into its own column partials, added in block order at the end.
-  // err / min(A_i, A_j) = err · max(1/A_i, 1/A_j): no division per entry.
+  // The worst is err / min(A_i, A_j), divided as the written estimates are
+  // (err / A_i), so that it is their maximum to the bit.
   const auto start = triangle_row_blocks(n_);
-  std::vector<double> inverse(static_cast<size_t>(n_));
-  for (int64_t j = 0; j < n_; ++j) inverse[size_t(j)] = 1.0 / area[size_t(j)];
   ErrorRows out{std::vector<double>(size_t(n_), 0.0), std::vector<double>(size_t(n_), 0.0)};
   std::vector<double> part(size_t(kTriangleBlocks) * size_t(n_), 0.0);
 #pragma omp parallel for schedule(dynamic, 1)
@@ -56,14 +55,14 @@ ErrorRows DenseExchangeOf<T>::error_rows(const std::vector<double>& area) const 
     double* col = part.data() + size_t(b) * size_t(n_);
     for (int64_t r = start[b]; r < start[b + 1]; ++r) {
       const EstimateCode* row = err_.get() + index(r, r);
-      const double own_inverse = inverse[size_t(r)];
-      double s = decode_estimate(row[0]), worst = s * own_inverse;
+      const double own_area = area[size_t(r)];
+      double s = decode_estimate(row[0]), worst = s / own_area;
 #pragma omp simd reduction(+ : s) reduction(max : worst)
       for (int64_t j = r + 1; j < n_; ++j) {
         const double e = decode_estimate(row[j - r]);
         s += e;
         col[j] += e;
-        worst = std::max(worst, e * std::max(own_inverse, inverse[size_t(j)]));
+        worst = std::max(worst, e / std::min(own_area, area[size_t(j)]));
       }
       out.sums[size_t(r)] = s;
       out.worst[size_t(r)] = worst;

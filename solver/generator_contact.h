@@ -22,7 +22,7 @@ struct GeneratorContact {
 // if the plane is tangent to the body there.
 GeneratorContact generator_contact(const Region& plane, const Region& conic);
 
-// Whether the segment meets `r`'s bounding box (widened by `slack`).
+// Whether the segment a–b meets `box` (widened by `slack`).
 bool segment_meets_box(const Vec3& a, const Vec3& b, const Bounds& box, double slack);
 
 }  // namespace vfs

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "io/available_memory.h"
+#include "solver/compute.h"
 #include "solver/packed_symmetric.h"
 #include "solver/patches.h"
 
@@ -37,7 +38,7 @@ std::string duration_text(double s) {
 StoreKind store_kind(const Scene& scene, const SolverSettings& s) {
   StoreKind k;
   k.sparse = s.storage == Storage::sparse;
-  k.single = !k.sparse && s.order == 0 && s.tolerance >= kSingleToleranceFloor;
+  k.single = single_precision_allowed(s);
   for (const Surface& surface : scene.surfaces) {
     if (surface.patch_count() == 0) continue;
     const double mean = surface.area() / surface.patch_count();
@@ -54,12 +55,12 @@ ResourceEstimate estimate_resources(const Scene& scene, int threads, StoreKind s
   const double n = double(e.patches);
   e.pairs = n * (n + 1) / 2;
   e.bytes = (sparse ? 0.0 : dense_matrices_at_peak(n, store.single) * 8.0 * n * n) + kBytesPerPatch * n;
-  // Pairs with a curved patch: those of the curved patches with every patch.
+  // Pairs with a curved patch: curved with planar, and curved with curved.
   double curved = 0;
   for (const Surface& s : scene.surfaces)
     for (const auto& piece : s.pieces)
       if (!piece->planar() && !s.blocker) curved += double(s.nu) * double(s.nv);
-  const double curved_pairs = std::min(e.pairs, curved * n);
+  const double curved_pairs = curved * (n - curved) + curved * (curved + 1) / 2;
   e.seconds = (curved_pairs * kSecondsPerCurvedPair + (e.pairs - curved_pairs) * kSecondsPerPlanarPair) /
               std::max(threads, 1);
   return e;
