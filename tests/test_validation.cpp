@@ -1,9 +1,9 @@
 // The analytic validation cases (validation/, copied from ../shared/validation):
 // every check — hard and obstructed ones included — within the tolerance, and
 // the solver's own estimate never below the actual error. At 1e-6 for every
-// case (what `vfsolve validate --quick` runs), at 1e-4 and at 1e-8; every
-// case on grids × 2 at 1e-6 and 1e-8, some on × 3 as listed below (1e-10:
-// `vfsolve validate`, docs/accuracy.md).
+// case (what `vfsolve validate --quick` runs), at 1e-4, 1e-8 and 1e-10;
+// every case on grids × 2 at 1e-6 and 1e-8, some on × 3 as listed below
+// (× 2 at 1e-10: `vfsolve validate`, docs/accuracy.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -70,6 +70,13 @@ TEST_P(TightValidationCase, WithinToleranceAt1e8) { expect_within(GetParam(), 1e
 // Every case, the obstructed ones included (sphere_to_cube_face, a ball
 // shadowing the cube's face pairs, 2 s on one core since its exact φ-pieces).
 INSTANTIATE_TEST_SUITE_P(Shared, TightValidationCase, ::testing::ValuesIn(scenes()), case_name);
+
+// 1e-10, where double precision still allows it on every case (the worst
+// estimates are 1e-12–2e-11, the errors 1e-16–1e-11: docs/accuracy.md),
+// patches as given: 11 s for all 30, 9 of them sphere_to_cube_face.
+class TightestValidationCase : public ::testing::TestWithParam<std::string> {};
+TEST_P(TightestValidationCase, WithinToleranceAt1e10) { expect_within(GetParam(), 1e-10); }
+INSTANTIATE_TEST_SUITE_P(Shared, TightestValidationCase, ::testing::ValuesIn(scenes()), case_name);
 
 // Finer patch grids (every surface's grid × 2): surface-level checks, with
 // every patch pair — rim-sharing wall/disk pairs, neighbouring wall
