@@ -105,7 +105,8 @@ void drop_small(Store& store, const std::vector<double>& area, double threshold,
     });
   // A dropped entry's error is its stored value, which a float store holds
   // to within its rounding of the assembled one.
-  for (const Dropped& d : dropped) store.add_error(d.i, d.j, d.s * (1 + Store::kStoredRounding));
+  for (const Dropped& d : dropped)
+    store.add_error(d.i, d.j, d.s * (1 + Store::kStoredRounding) + Store::kStoredUnderflow);
   r.dropped_entries = int64_t(dropped.size()) * 2;
   for (const Dropped& d : dropped) r.dropped_entries -= d.i == d.j ? 1 : 0;
   r.drop_threshold = threshold;
@@ -362,7 +363,8 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
   const double storage = Store::kStoredRounding * (1 + closure_widen);
   const double widen = closure_widen + storage;
   // −1: not estimated (the fixed-order seed method has no estimate).
-  r.max_error_estimate = s.order != 0 ? -1.0 : max_error + widen;
+  // (A float store's underflow, 2^-150 in S, is at most 2^-90 in F: its areas are ≥ 2^-60.)
+  r.max_error_estimate = s.order != 0 ? -1.0 : max_error + widen + Store::kStoredUnderflow / kSingleAreaMin;
   if constexpr (std::is_same_v<typename Store::Matrix, SparseRowMatrix>) {
     r.sparse = true;
     if (s.order == 0) r.error_estimates_sparse = store.error_view_factors(area, widen);

@@ -82,7 +82,9 @@ RowSource DenseExchangeOf<T>::error_view_factors(const std::vector<double>& area
     F.with_upper([&](const auto* s) {
       expand_packed_rows(n, i0, i1, out, err.get(), [&](int64_t i, int64_t j, int64_t k) {
         const double e = decode_estimate(err[k]) / area[i];
-        return widen == 0 ? e : e + widen * F.from_exchange(i, j, double(s[k]));
+        if (widen == 0) return e;
+        const double v = double(s[k]);
+        return e + widen * F.from_exchange(i, j, v) + (v != 0 ? kStoredUnderflow / area[i] : 0.0);
       });
     });
   };

@@ -44,6 +44,9 @@ class DenseExchangeOf {
   // |stored S_ij − assembled S_ij| ≤ this × |stored S_ij| (double: 0, as computed).
   static constexpr double kStoredRounding =
       std::is_same_v<T, float> ? kSingleRounding / (1 - kSingleRounding) : 0.0;
+  // … plus this in absolute terms: a float below 2^-126 is subnormal, off by
+  // up to 2^-150 (double: 0).
+  static constexpr double kStoredUnderflow = std::is_same_v<T, float> ? 0x1p-150 : 0.0;
   explicit DenseExchangeOf(int64_t n);
   UpperRowSink sink();  // writes the packed upper triangle (contiguous rows)
   void finish_assembly() {}  // nothing to mirror: S stays packed
@@ -80,7 +83,7 @@ class SparseExchange {
  public:
   using Matrix = SparseRowMatrix;
   static constexpr double kStoredAbove = 1.0;  // estimates kept as computed
-  static constexpr double kStoredRounding = 0.0;  // S kept as computed
+  static constexpr double kStoredRounding = 0.0, kStoredUnderflow = 0.0;  // S kept as computed
   explicit SparseExchange(int64_t n) : rows_(n) {}
   UpperRowSink sink();
   // Mirrors the upper rows into full symmetric CSR (S and its estimates).

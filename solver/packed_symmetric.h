@@ -45,7 +45,7 @@ template <class T> inline constexpr bool is_packed_symmetric_v<PackedSymmetricOf
 // and every patch area lies in [2^-60, 2^60]: S_ij ≤ ~min(A_i, A_j) stays
 // far below float's largest value (~2^128), and a value so small it
 // underflows (below 2^-126) is off by at most 2^-150 in S, 2^-90 in F.
-// The estimates then include the rounding (compute.cpp, finish()).
+// The estimates then include both (compute.cpp, finish(); exchange_store.h).
 inline constexpr double kSingleRounding = 0x1p-24;  // float's unit round-off
 inline constexpr double kSingleToleranceFloor = 16 * kSingleRounding;  // 2^-20
 inline constexpr double kSingleAreaMin = 0x1p-60, kSingleAreaMax = 0x1p60;
