@@ -6,17 +6,20 @@ namespace vfs {
 
 PackedViewFactors::PackedViewFactors(int64_t n, std::shared_ptr<const double[]> upper,
                                      std::vector<double> d, const std::vector<double>& area)
-    : n_(n), s_(std::move(upper)), d_(std::move(d)), inv_(area.size()) {
-  if (int64_t(d_.size()) != n || int64_t(area.size()) != n || (n > 0 && !s_))
-    throw std::invalid_argument("PackedViewFactors: sizes do not match N");
-  for (size_t i = 0; i < area.size(); ++i) inv_[i] = 1.0 / area[i];
+    : n_(n), s_(std::move(upper)), d_(std::move(d)) {
+  set_areas(area, bool(s_));
 }
 
 PackedViewFactors::PackedViewFactors(int64_t n, std::shared_ptr<const float[]> upper,
                                      std::vector<double> d, const std::vector<double>& area)
-    : n_(n), single_(std::move(upper)), d_(std::move(d)), inv_(area.size()) {
-  if (int64_t(d_.size()) != n || int64_t(area.size()) != n || (n > 0 && !single_))
+    : n_(n), single_(std::move(upper)), d_(std::move(d)) {
+  set_areas(area, bool(single_));
+}
+
+void PackedViewFactors::set_areas(const std::vector<double>& area, bool has_values) {
+  if (int64_t(d_.size()) != n_ || int64_t(area.size()) != n_ || (n_ > 0 && !has_values))
     throw std::invalid_argument("PackedViewFactors: sizes do not match N");
+  inv_.resize(area.size());
   for (size_t i = 0; i < area.size(); ++i) inv_[i] = 1.0 / area[i];
 }
 

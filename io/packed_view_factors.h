@@ -62,6 +62,8 @@ class PackedViewFactors {
   }
 
  private:
+  // Checks the sizes (and that S is there) and sets inv_.
+  void set_areas(const std::vector<double>& area, bool has_values);
   int64_t n_ = 0;
   std::shared_ptr<const double[]> s_;  // one of these two holds S
   std::shared_ptr<const float[]> single_;

@@ -66,10 +66,7 @@ inline LD cylinder_patch_to_floor(LD R, LD zc, LD x0, LD x1, LD f0, LD f1, LD xa
     std::vector<LD> cuts{x0, x1};
     for (LD e : {xa, xb})
       if (e > x0 && e < x1) cuts.push_back(e);
-    std::sort(cuts.begin(), cuts.end());
-    LD sum = 0;
-    for (size_t k = 0; k + 1 < cuts.size(); ++k) sum += tanh_sinh(g, cuts[k], cuts[k + 1]);
-    return sum;
+    return tanh_sinh_over_cuts(g, cuts);
   };
   std::vector<LD> cuts{f0, f1};
   std::vector<LD> at{-pi / 2, pi / 2};  // the contact (for zc = R) and the top
@@ -86,10 +83,7 @@ inline LD cylinder_patch_to_floor(LD R, LD zc, LD x0, LD x1, LD f0, LD f1, LD xa
       const LD v = a + 2 * pi * k;
       if (v > f0 && v < f1) cuts.push_back(v);
     }
-  std::sort(cuts.begin(), cuts.end());
-  LD sum = 0;
-  for (size_t k = 0; k + 1 < cuts.size(); ++k) sum += tanh_sinh(over_x, cuts[k], cuts[k + 1]);
-  return sum * R / (R * (f1 - f0) * (x1 - x0));
+  return tanh_sinh_over_cuts(over_x, cuts) * R / (R * (f1 - f0) * (x1 - x0));
 }
 
 // F from the point p with unit normal n to the convex polygon (vx, vy) of
@@ -163,10 +157,7 @@ inline LD cone_patch_to_floor(const ConeFrame& g, LD h0, LD h1, LD f0, LD f1, LD
       const LD h = h0 + (h1 - h0) * (e - xa0[0]) / d;  // x is linear in h
       if (h > h0 && h < h1) cuts.push_back(h);
     }
-    std::sort(cuts.begin(), cuts.end());
-    LD sum = 0;
-    for (size_t k = 0; k + 1 < cuts.size(); ++k) sum += tanh_sinh(g_h, cuts[k], cuts[k + 1]);
-    return sum;
+    return tanh_sinh_over_cuts(g_h, cuts);
   };
   // Cuts in φ: the contact (the lowest normal) and the corner roots, by a
   // scan and bisection.
@@ -189,9 +180,7 @@ inline LD cone_patch_to_floor(const ConeFrame& g, LD h0, LD h1, LD f0, LD f1, LD
       cuts.push_back((lo + hi) / 2);
     }
   }
-  std::sort(cuts.begin(), cuts.end());
-  LD sum = 0;
-  for (size_t k = 0; k + 1 < cuts.size(); ++k) sum += tanh_sinh(over_h, cuts[k], cuts[k + 1]);
+  const LD sum = tanh_sinh_over_cuts(over_h, cuts);
   const LD area = (f1 - f0) * w * ((g.r0 * (h1 - h0)) + g.k * (h1 * h1 - h0 * h0) / 2);
   return sum / area;
 }

@@ -54,10 +54,7 @@ inline LD parallel_cylinder_patch(LD r1, LD r2, LD D, LD L, LD z0, LD z1, LD f0,
     const LD nearest = cuts[2], gap = std::hypot(px - D, py) - r2;
     for (LD w = std::max(gap / r2, LD(1e-24)); w < pi; w *= 4)
       for (LD c : {nearest - w, nearest + w}) cuts.push_back(c < 0 ? c + 2 * pi : c >= 2 * pi ? c - 2 * pi : c);
-    std::sort(cuts.begin(), cuts.end());
-    LD sum = 0;
-    for (size_t j = 0; j + 1 < cuts.size(); ++j) sum += tanh_sinh(k, cuts[j], cuts[j + 1]);
-    return sum * r2;
+    return tanh_sinh_over_cuts(k, cuts) * r2;
   };
   // The outer integral split at the angle facing cylinder 2 (the contact)
   // and where p's tangent plane starts to cut circle 2 (cos f = (r1 − r2)/D).

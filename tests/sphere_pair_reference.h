@@ -36,6 +36,16 @@ LD tanh_sinh(F f, LD a, LD b) {
   return sum * rad * h;
 }
 
+// ∫ f over [min cuts, max cuts], by tanh_sinh between neighbouring cuts
+// (the integrand's kinks and singularities): sorts `cuts`.
+template <class F>
+LD tanh_sinh_over_cuts(F f, std::vector<LD>& cuts) {
+  std::sort(cuts.begin(), cuts.end());
+  LD sum = 0;
+  for (size_t k = 0; k + 1 < cuts.size(); ++k) sum += tanh_sinh(f, cuts[k], cuts[k + 1]);
+  return sum;
+}
+
 // ∫₀^{2π} max(0, A + B cos t) dt, B ≥ 0.
 inline LD positive_cosine_integral(LD A, LD B) {
   const LD pi = std::numbers::pi_v<LD>;
@@ -97,10 +107,7 @@ inline LD band_to_sphere(LD r1, LD r2, LD D, LD t0, LD t1) {
       cuts.push_back((lo + hi) / 2);
     }
   cuts.push_back(t1);
-  std::sort(cuts.begin(), cuts.end());
-  LD sum = 0;
-  for (size_t k = 0; k + 1 < cuts.size(); ++k) sum += tanh_sinh(F, cuts[k], cuts[k + 1]);
-  return sum / (std::cos(t0) - std::cos(t1));
+  return tanh_sinh_over_cuts(F, cuts) / (std::cos(t0) - std::cos(t1));
 }
 
 // Whole sphere 1 → sphere 2.
