@@ -140,7 +140,10 @@ double point_to_region_contour(const Vec3& p, const Vec3& m, const Region& q, bo
 
 double contour_segment(const Shape& shape, double u0, double v0, double du, double dv, const Vec3& p,
                        const Vec3& m, double tol, int64_t& evaluations) {
-  return edge_integral(Edge{&shape, u0, v0, du, dv, &p, &m, has_line_arc_edges(shape)}, tol, evaluations);
+  // Adaptive, not the closed form: its callers are sphere pieces, whose
+  // edges are neither segments nor circle arcs (and the per-call type test
+  // would cost what 2f5f9a1 took out of point_to_region_contour).
+  return edge_integral(Edge{&shape, u0, v0, du, dv, &p, &m, false}, tol, evaluations);
 }
 
 bool facing_part_is_phi_interval(const Region& q) {

@@ -27,7 +27,8 @@ double point_to_region_contour(const Vec3& p, const Vec3& m, const Region& q, bo
 
 // ∫ m·(R × dR)/|R|² along the straight parameter segment from (u0, v0) to
 // (u0 + du, v0 + dv) of `shape`, R = x − p, to the absolute tolerance `tol`
-// (graded towards the segment's point nearest p, like every box edge above).
+// (graded towards the segment's point nearest p, like every box edge above;
+// always adaptive: for curved edges such as a sphere's, not the closed form).
 double contour_segment(const Shape& shape, double u0, double v0, double du, double dv, const Vec3& p,
                        const Vec3& m, double tol, int64_t& evaluations);
 

@@ -544,8 +544,7 @@ struct Recursion {
           return ((c.aabb.lo - foot).cwiseMax(foot - c.aabb.hi).cwiseMax(0.0)).norm();
         };
         if (to_foot(c1) < to_foot(c2)) std::swap(c1, c2);
-        const double spent = run_contour(c1, inner, kind, 0.5 * budget, depth + 1);
-        return spent + run_contour(c2, inner, kind, std::max(budget - spent, 0.5 * budget), depth + 1);
+        return run_halves(c1, c2, inner, kind, budget, depth);
       }
     }
     // The same along the contact line of parallel cylinders (F − F₀ ~ the
@@ -579,8 +578,7 @@ struct Recursion {
                             std::max(outer.len_u, outer.len_v) > 4 * std::min(outer.len_u, outer.len_v);
         if (square) split_region(outer, c1, c2);
         if (may_split && (cut || square)) {
-          const double spent = run_contour(c1, inner, kind, 0.5 * budget, depth + 1);
-          return spent + run_contour(c2, inner, kind, std::max(budget - spent, 0.5 * budget), depth + 1);
+          return run_halves(c1, c2, inner, kind, budget, depth);
         }
       }
     }
@@ -661,8 +659,14 @@ struct Recursion {
       if (touches(outer, inner) && sampled_distance(c1, inner) < sampled_distance(c2, inner))
         std::swap(c1, c2);
     }
-    // The first half gets half the budget, the second what the first left:
-    // graded towards a contact, nearly all of it goes down to the contact.
+    return run_halves(c1, c2, inner, kind, budget, depth);
+  }
+
+  // The two halves of a split outer cell, c1 first: the first half gets half
+  // the budget, the second what the first left (graded towards a contact,
+  // nearly all of it goes down to the contact).
+  double run_halves(const Region& c1, const Region& c2, const Region& inner, Inner kind, double budget,
+                    int depth) {
     const double spent = run_contour(c1, inner, kind, 0.5 * budget, depth + 1);
     return spent + run_contour(c2, inner, kind, std::max(budget - spent, 0.5 * budget), depth + 1);
   }
