@@ -96,8 +96,14 @@ Eigen::VectorXd times(const M& S, const Eigen::VectorXd& d) {
 // partials, added in block order: the same y for any thread count.
 // `row(r)[j]` is S_rj for j >= r (a full row or a packed one, of doubles
 // or floats: each value is taken to double before it is used).
-template <class Row>
-Eigen::VectorXd upper_times(int64_t n, Row&& row_of, const Eigen::VectorXd& x) {
+// `after_row(r, row)`, when given, runs right after row r's product, while
+// the row is still in cache: a second reduction over it costs no pass.
+struct NothingAfterRow {
+  template <class T> void operator()(int64_t, const T*) const {}
+};
+template <class Row, class AfterRow = NothingAfterRow>
+Eigen::VectorXd upper_times(int64_t n, Row&& row_of, const Eigen::VectorXd& x,
+                            AfterRow&& after_row = {}) {
   const auto start = triangle_row_blocks(n);
   Eigen::VectorXd own(n);
   std::vector<double> part(size_t(kTriangleBlocks) * size_t(n), 0.0);
@@ -116,6 +122,7 @@ Eigen::VectorXd upper_times(int64_t n, Row&& row_of, const Eigen::VectorXd& x) {
         col[j] += v * xr;
       }
       own[r] = s;
+      after_row(r, row);
     }
   }
   add_block_partials(part, n, own.data());
@@ -296,33 +303,42 @@ ClosureScaling closure(M& S, const std::vector<double>& area, Eigen::VectorXd S1
   return out;
 }
 
-// The largest change of any non-zero entry, max |t_i t_j − 1| (a max: the
-// same for any thread count).
+// Σ_j F_ij of F = diag(1/A) D S D as d_i (S d)_i / A_i, from one product
+// with the upper triangle (fixed row blocks: the same for any thread count),
+// not a pass forming every F_ij with its division — the sums agree with
+// those of the stored F to round-off. In the same pass, the largest change
+// of any non-zero entry, max |t_i t_j − 1| over the total scaling t (each
+// row's max, then the max of those: the same for any thread count).
+struct ScaledSums {
+  std::vector<double> f_sums;
+  double largest_change = 0.0;
+};
 template <class T>
-double largest_change(const PackedSymmetricOf<T>& S, const Eigen::VectorXd& total) {
-  double worst = 0.0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(max : worst)
-  for (int64_t i = 0; i < S.n; ++i) {
-    const T* row = S.row(i);
-    const double ti = total[i];
-    for (int64_t j = i; j < S.n; ++j)
-      if (row[j] != 0) worst = std::max(worst, std::abs(ti * total[j] - 1.0));
+ScaledSums view_factor_sums(const PackedSymmetricOf<T>& S, const std::vector<double>& d,
+                            const Eigen::VectorXd& total, const std::vector<double>& area) {
+  const int64_t n = S.n;
+  const Eigen::VectorXd dv = Eigen::Map<const Eigen::VectorXd>(d.data(), Eigen::Index(n));
+  std::vector<double> change(size_t(n), 0.0);
+  const double* __restrict t = total.data();
+  const Eigen::VectorXd Sd = upper_times(
+      n, [&](int64_t r) { return S.row(r); }, dv,
+      [&](int64_t r, const T* __restrict row) {
+        const double tr = t[r];
+        double worst = 0.0;
+#pragma omp simd reduction(max : worst)
+        for (int64_t j = r; j < n; ++j) {
+          const double c = row[j] != 0 ? std::abs(tr * t[j] - 1.0) : 0.0;
+          worst = std::max(worst, c);
+        }
+        change[size_t(r)] = worst;
+      });
+  ScaledSums out;
+  out.f_sums.resize(size_t(n));
+  for (int64_t i = 0; i < n; ++i) {
+    out.f_sums[size_t(i)] = d[size_t(i)] * Sd[i] / area[size_t(i)];
+    out.largest_change = std::max(out.largest_change, change[size_t(i)]);
   }
-  return worst;
-}
-
-// Σ_j F_ij of F = diag(1/A) D S D as d_i (S d)_i / A_i: one product from the
-// upper triangle (fixed row blocks: the same for any thread count), not a
-// pass forming every F_ij with its division — the sums agree with those of
-// the stored F to round-off.
-template <class T>
-std::vector<double> view_factor_sums(const PackedSymmetricOf<T>& S, const std::vector<double>& d,
-                                     const std::vector<double>& area) {
-  const Eigen::VectorXd dv = Eigen::Map<const Eigen::VectorXd>(d.data(), Eigen::Index(d.size()));
-  const Eigen::VectorXd Sd = times(S, dv);
-  std::vector<double> f(d.size());
-  for (size_t i = 0; i < f.size(); ++i) f[i] = d[i] * Sd[Eigen::Index(i)] / area[i];
-  return f;
+  return out;
 }
 
 // A float S scaled by t where it is read, t_i S_ij t_j, never in place:
@@ -386,13 +402,14 @@ ClosureScaling packed_closure(PackedSymmetricOf<T>& S, const std::vector<double>
     total = total.cwiseProduct(d);
     if constexpr (kInPlace) d_now.assign(d.data(), d.data() + n);
     else d_now.assign(total.data(), total.data() + n);  // kept · d
-    f_sums = view_factor_sums(S, d_now, area);
-    out.max_relative_change = largest_change(S, total);
+    ScaledSums sums = view_factor_sums(S, d_now, total, area);
+    f_sums = std::move(sums.f_sums);
+    out.max_relative_change = sums.largest_change;
     ++out.iterations;
     trial = true;
     for (int64_t i = 0; i < n; ++i) S1[i] = f_sums[size_t(i)] * area[size_t(i)];  // d_i (S d)_i
   }
-  if (!trial) f_sums = view_factor_sums(S, d_now, area);
+  if (!trial) f_sums = view_factor_sums(S, d_now, total, area).f_sums;
   d_out = std::move(d_now);
   return out;
 }
@@ -468,17 +485,36 @@ Residuals residuals(const RowMatrix& F, const std::vector<double>& area,
 
 Residuals residuals(const PackedViewFactors& F, const std::vector<double>& area,
                     const std::vector<double>& f_sums) {
-  // Packed: both from the one stored S_ij (no mirror to fetch).
+  // Packed: F_ij and F_ji both from the one stored S_ij (no mirror to
+  // fetch), so each row's worst is one vector reduction. The worst pair is
+  // then the first column holding the maximum in the first row holding it:
+  // the pair a serial scan finds, for any thread count.
+  Residuals r;
+  note_closure(r, f_sums);
   const int64_t n = F.size();
-  return F.with_upper([&](const auto* s) {
-    return tiled_residuals(
-        n,
-        [&](int64_t i, int64_t j) {
-          const double v = s[packed_base(n, i) + j];
-          return std::pair{F.from_exchange(i, j, v), F.from_exchange(j, i, v)};
-        },
-        area, f_sums);
+  const auto error = [&](int64_t i, int64_t j, double v) {
+    return std::abs(area[i] * F.from_exchange(i, j, v) - area[j] * F.from_exchange(j, i, v)) /
+           std::min(area[i], area[j]);
+  };
+  std::vector<double> worst(size_t(n), 0.0);
+  F.with_upper([&](const auto* s) {
+#pragma omp parallel for schedule(dynamic, 64)
+    for (int64_t i = 0; i < n; ++i) {
+      const auto* __restrict row = s + packed_base(n, i);
+      double w = 0.0;
+#pragma omp simd reduction(max : w)
+      for (int64_t j = i + 1; j < n; ++j) w = std::max(w, error(i, j, double(row[j])));
+      worst[size_t(i)] = w;
+    }
+    for (int64_t i = 0; i < n; ++i) {
+      if (!(worst[size_t(i)] > r.max_reciprocity)) continue;
+      const auto* row = s + packed_base(n, i);
+      for (int64_t j = i + 1; j < n; ++j)
+        note_reciprocity(r, area, i, j, F.from_exchange(i, j, double(row[j])),
+                         F.from_exchange(j, i, double(row[j])));
+    }
   });
+  return r;
 }
 
 Residuals residuals(const SparseRowMatrix& F, const std::vector<double>& area) {
