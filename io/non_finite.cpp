@@ -41,23 +41,25 @@ std::string in_matrix(const char* name, const RowMatrix& m, Label label) {
 
 // Packed F: one pass over the triangle for F_ij and F_ji together; only
 // when something is not finite are rows formed to name the first one in
-// row-major order, as for a matrix.
+// row-major order, as for a matrix. Each row's check is one vector sum of
+// x · 0, which is 0 for every finite x and NaN for NaN or ±∞.
 template <class Label>
 std::string in_packed(const char* name, const PackedViewFactors& F, Label label) {
   const int64_t n = F.size();
   bool finite = true;
+  F.with_upper([&](const auto* upper) {
 #pragma omp parallel for schedule(dynamic, 64) reduction(&& : finite)
-  for (int64_t i = 0; i < n; ++i) {
-    bool ok = true;
-    F.with_upper([&](const auto* upper) {
-      const auto* row = upper + packed_base(n, i);
+    for (int64_t i = 0; i < n; ++i) {
+      const auto* __restrict row = upper + packed_base(n, i);
+      double zero = 0.0;
+#pragma omp simd reduction(+ : zero)
       for (int64_t j = i; j < n; ++j) {
         const double v = row[j];
-        ok &= std::isfinite(F.from_exchange(i, j, v)) & std::isfinite(F.from_exchange(j, i, v));
+        zero += F.from_exchange(i, j, v) * 0.0 + F.from_exchange(j, i, v) * 0.0;
       }
-    });
-    finite = finite && ok;
-  }
+      finite = finite && zero == 0.0;
+    }
+  });
   if (finite) return "";
   std::vector<double> row(static_cast<size_t>(n));
   for (int64_t i = 0; i < n; ++i) {

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -183,6 +184,30 @@ TEST_F(PackedResult, WritesTheMirroredMatrixInEveryLayout) {
         ASSERT_NEAR(back.view_factors(i, j), ref, 1e-15 * std::abs(ref)) << n << ": " << i << ", " << j;
         ASSERT_EQ(back.view_factors(i, j), r.F(i, j));
       }
+  }
+}
+
+// The writer refuses a packed result with a NaN or ±∞ F_ij, naming the
+// first one in row-major order (F_ji of a stored S_ij counts too), and
+// leaves no file behind; every finite one is written.
+TEST_F(PackedResult, RefusesANonFiniteEntryNamingTheFirst) {
+  const int64_t n = 150;
+  for (const double bad : {double(NAN), double(INFINITY), -double(INFINITY)}) {
+    Symmetric x = random_symmetric(n, 7);
+    const int64_t i = 40, j = 97;  // stored at (i, j); F_ji = F(97, 40) is bad too
+    x.packed.upper[size_t(packed_base(n, i) + j)] = bad;
+    ViewFactorResult r = one_surface_result(x);
+    r.view_factors_packed = PackedViewFactors(n, x.packed.upper, x.d, x.area);
+    const std::string file = path("bad.h5");
+    try {
+      write_result(file, r);
+      ADD_FAILURE() << bad << ": written";
+    } catch (const std::runtime_error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("/view_factors[40, 97]"), std::string::npos) << m;
+      EXPECT_NE(m.find("NaN or infinite"), std::string::npos) << m;
+    }
+    EXPECT_FALSE(std::filesystem::exists(file));
   }
 }
 
