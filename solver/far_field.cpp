@@ -17,6 +17,25 @@ constexpr double kRuleConstant = 40.0;
 // The rule alone is trusted (no nested estimate) only this far out: δ = 2d/h
 // at least this, where the integrand is analytic well beyond the patches.
 constexpr double kCertainDelta = 6.0;
+// Towards grazing the one-point value understates the pair: each cosine
+// varies across the other patch by ~ its sine times h/d, which the rule's
+// ρ^(−2n) covers only relative to a cosine of that order. So each cosine c
+// (at the centres) counts as at least c + kGrazing √(1 − c²). Measured
+// (13 692 random facing pairs of planar quads, skewed, unequal, δ ≥ 6,
+// against order-10 Gauss): with the one-point value alone the order-2
+// error reached 47 M ρ⁻⁴ (cosines 0.45 and 0.22), over the rule's 40; with
+// this floor 15.5 M ρ⁻⁴ at most (any order 1–4), the worst at normal
+// incidence, where the floor changes nothing.
+constexpr double kGrazing = 0.3;
+
+// The magnitude the rule multiplies: the one-point value, or the cosine-free
+// bound A_a A_b / (π d²) times each cosine's floor, whichever is larger.
+// `ca`, `cb`: |cos| of the line of centres against each unit normal.
+inline double rule_magnitude(double one_point, double bound, double ca, double cb) {
+  const double fa = ca + kGrazing * std::sqrt(std::max(0.0, 1.0 - ca * ca));
+  const double fb = cb + kGrazing * std::sqrt(std::max(0.0, 1.0 - cb * cb));
+  return std::max(one_point, bound * std::min(1.0, fa) * std::min(1.0, fb));
+}
 
 // A whole planar surface seen from another: every patch of `a` faces all of
 // `b` when b's patch hulls all lie in front of a's plane (and conversely).
@@ -95,8 +114,13 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
   for (size_t i = 0; i < n; ++i) {
     const Region& r = layout.patches[i].region;
     PatchData& p = patch_[i];
-    p.polynomial_map = r.hull_size == 4;  // the shapes whose hull is their corners
+    // The shapes whose hull is their corners, and flat: a twisted bilinear
+    // quad's normal turns across it, which ρ from d/h does not bound
+    // (measured: order 2 off by 160 × the cosine-free bound times ρ⁻⁴), so
+    // it takes the nested check like a curved map.
+    p.polynomial_map = r.hull_size == 4 && r.planar;
     p.center = r.center, p.radius = r.radius, p.area = r.area;
+    p.normal = layout.patches[i].normal;
     p.h = std::max(r.len_u, r.len_v);
     if (!p.polynomial_map) p.curved = int(curved_points_.size()), curved_points_.emplace_back();
   }
@@ -120,6 +144,7 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
   for (RuleArrays& r = rule_; const PatchData& p : patch_) {
     r.cx.push_back(p.center.x()), r.cy.push_back(p.center.y()), r.cz.push_back(p.center.z());
     r.radius.push_back(p.radius), r.h.push_back(p.h), r.area.push_back(p.area);
+    r.nx.push_back(p.normal.x()), r.ny.push_back(p.normal.y()), r.nz.push_back(p.normal.z());
     r.polynomial_map.push_back(p.polynomial_map ? 1.0 : 0.0);
   }
   for (const Patch& p : layout.patches) rule_.patch_area.push_back(p.area);
@@ -173,7 +198,9 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   thread_local PointSet sa, sb;
   const double one_point = small_kernel_sum(points(i, 1, sa), points(j, 1, sb));
   const double bound = a.area * b.area / (std::numbers::pi * dc * dc);
-  const double magnitude = one_point > 0 ? one_point : bound;
+  const Vec3 line = (b.center - a.center) / dc;
+  const double magnitude =
+      rule_magnitude(one_point, bound, std::abs(a.normal.dot(line)), std::abs(b.normal.dot(line)));
   double predicted = kRuleConstant * magnitude / rho2;
   int order = 1;
   while (predicted > budget && order < kMaxOrder) predicted /= rho2, ++order;
@@ -219,6 +246,10 @@ int64_t FarField::sweep(int i, int j0, int j1, double share, Row& row) const {
   const RuleArrays& r = rule_;
   const double area_i = r.patch_area[i], ax = r.cx[i], ay = r.cy[i], az = r.cz[i];
   const double ra = r.radius[i], ha = r.h[i], sa = r.area[i];
+  const double nxa = r.nx[i], nya = r.ny[i], nza = r.nz[i];
+  const double* __restrict nx = r.nx.data();
+  const double* __restrict ny = r.ny.data();
+  const double* __restrict nz = r.nz.data();
   const double* __restrict cx = r.cx.data();
   const double* __restrict cy = r.cy.data();
   const double* __restrict cz = r.cz.data();
@@ -245,7 +276,9 @@ int64_t FarField::sweep(int i, int j0, int j1, double share, Row& row) const {
     const double inv_rho2 = 1.0 / (rho * rho);
     const double one_point = one[j - j0];
     const double bound = sa * area[j] / (std::numbers::pi * d2);
-    double predicted = kRuleConstant * (one_point > 0 ? one_point : bound) * inv_rho2;
+    const double ca = std::abs(nxa * dx + nya * dy + nza * dz) / dc;
+    const double cb = std::abs(nx[j] * dx + ny[j] * dy + nz[j] * dz) / dc;
+    double predicted = kRuleConstant * rule_magnitude(one_point, bound, ca, cb) * inv_rho2;
     static_assert(kMaxOrder == 4, "three steps below: orders 1 to 4");
     double order = 1;
     const auto step = [&] {

@@ -81,6 +81,7 @@ class FarField {
     double radius = 0;
     double h = 0;        // longest physical side
     double area = 0;     // estimate, as the integrator's magnitude uses
+    Vec3 normal;         // unit, at the parameter centre
     // Index into curved_points_ (curved maps), −1 for a polynomial map,
     // whose points (orders 1..kMaxOrder) live in run_points_ alone: kept
     // per patch they cost ~3 KB of small vectors, 30 MB on the cube
@@ -94,6 +95,7 @@ class FarField {
   // loop vectorises across the run).
   struct RuleArrays {
     std::vector<double> cx, cy, cz, radius, h, area, patch_area;
+    std::vector<double> nx, ny, nz;  // unit normals
     std::vector<double> polynomial_map;  // 1 or 0 (a double: the loop stays one width)
   };
   const PatchLayout& layout_;

@@ -4,12 +4,15 @@
 // box seen from outside, whose patch pairs all face away from each other.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <random>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "bench/closed_forms.h"
+#include "tests/hard_pair_references.h"
 #include "io/scene.h"
 #include "solver/compute.h"
 #include "solver/far_kernel.h"
@@ -18,7 +21,7 @@
 namespace vfs {
 namespace {
 
-std::string box(int n, bool outward) {
+std::string box(int n, bool outward, const char* tolerance = "1.0e-6") {
   struct Face { const char *name, *origin, *u, *v; };
   // u × v into the unit cube; swapped for outward.
   const Face faces[] = {{"floor", "[0, 0, 0]", "[1, 0, 0]", "[0, 1, 0]"},
@@ -27,7 +30,7 @@ std::string box(int n, bool outward) {
                         {"wall_x1", "[1, 0, 0]", "[0, 0, 1]", "[0, 1, 0]"},
                         {"wall_y0", "[0, 0, 0]", "[0, 0, 1]", "[1, 0, 0]"},
                         {"wall_y1", "[0, 1, 0]", "[1, 0, 0]", "[0, 0, 1]"}};
-  std::string s = "solver:\n  tolerance: 1.0e-6\n  enforce: none\nsurfaces:\n";
+  std::string s = fmt::format("solver:\n  tolerance: {}\n  enforce: none\nsurfaces:\n", tolerance);
   for (const Face& f : faces)
     s += fmt::format("  - name: {}\n    type: rectangle\n    origin: {}\n    u: {}\n    v: {}\n"
                      "    patches: [{}, {}]\n", f.name, f.origin, outward ? f.v : f.u, outward ? f.u : f.v, n, n);
@@ -60,6 +63,145 @@ TEST(FarField, EveryCubePatchFactorWithinTolerance) {
   EXPECT_LE(worst, 1e-6);
   // Far pairs must not spoil the rows either (closure would spread it).
   EXPECT_LE(r.raw_max_closure_error, 1e-6);
+}
+
+// Every entry's estimate covers its error, far pairs included: towards
+// grazing (patches near a shared cube edge, far apart along it) the
+// one-point value understates a pair by its small cosines, and a rule
+// scaled by it alone left 240 entries of the 12 × 12 cube at 1e-6 (576 of
+// the 8 × 8 at 1e-4, 624 at 1e-8) above their estimates, by up to 2.5 ×.
+TEST(FarField, EveryCubePatchEstimateCoversItsError) {
+  for (const auto& [n, tolerance] : {std::pair{8, "1.0e-4"}, {12, "1.0e-6"}, {8, "1.0e-8"}}) {
+    const Scene scene = parse_scene(box(n, false, tolerance), "cube.yaml");
+    ComputeOptions opt;
+    opt.solver = scene.solver;
+    const ViewFactorResult r = compute_view_factors(scene, opt);
+    const int N = int(r.patch_area.size());
+    ASSERT_EQ(r.error_estimates.rows(), N);
+    int over = 0;
+    double worst_ratio = 0;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) {
+        if (r.patch_surface[i] == r.patch_surface[j]) continue;
+        const double err = std::abs(r.view_factors(i, j) - exact(r, i, j, 1.0 / n));
+        over += err > r.error_estimates(i, j);
+        worst_ratio = std::max(worst_ratio, err / r.error_estimates(i, j));
+      }
+    EXPECT_EQ(over, 0) << n << " x " << n << " at " << tolerance << ": worst error / estimate " << worst_ratio;
+  }
+}
+
+// A facing pair of flat parallelograms (or twisted quads) far apart in a
+// random orientation: the solver's one entry against a long-double
+// Gauss–Legendre product of order 16 on each (converged to round-off at
+// δ ≥ 6), written here from the corners; −1 when some point pair does not
+// face (then the integrand is not smooth, and the pair not a far one).
+struct RandomPair {
+  std::array<std::array<double, 3>, 4> a, b;  // corners in order, front by the right-hand rule
+};
+using P3 = std::array<double, 3>;
+reference::LD reference_exchange(const RandomPair& p) {
+  std::vector<reference::LD> x, w;
+  reference::gauss_legendre(16, x, w);
+  using LD = reference::LD;
+  struct Pt { LD x[3], n[3]; };
+  auto points = [&](const std::array<P3, 4>& q) {
+    std::vector<Pt> out;
+    for (size_t i = 0; i < x.size(); ++i)
+      for (size_t j = 0; j < x.size(); ++j) {
+        const LD s = x[i], t = x[j];
+        Pt p;
+        LD xs[3], xt[3];
+        for (int k = 0; k < 3; ++k) {
+          p.x[k] = (1 - s) * (1 - t) * q[0][k] + s * (1 - t) * q[1][k] + s * t * q[2][k] + (1 - s) * t * q[3][k];
+          xs[k] = (1 - t) * (q[1][k] - q[0][k]) + t * (q[2][k] - q[3][k]);
+          xt[k] = (1 - s) * (q[3][k] - q[0][k]) + s * (q[2][k] - q[1][k]);
+        }
+        const LD wt = w[i] * w[j];
+        p.n[0] = wt * (xs[1] * xt[2] - xs[2] * xt[1]);
+        p.n[1] = wt * (xs[2] * xt[0] - xs[0] * xt[2]);
+        p.n[2] = wt * (xs[0] * xt[1] - xs[1] * xt[0]);
+        out.push_back(p);
+      }
+    return out;
+  };
+  const std::vector<Pt> pa = points(p.a), pb = points(p.b);
+  LD sum = 0;
+  for (const Pt& u : pa)
+    for (const Pt& v : pb) {
+      const LD r[3] = {v.x[0] - u.x[0], v.x[1] - u.x[1], v.x[2] - u.x[2]};
+      const LD r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      const LD ci = u.n[0] * r[0] + u.n[1] * r[1] + u.n[2] * r[2];
+      const LD cj = -(v.n[0] * r[0] + v.n[1] * r[1] + v.n[2] * r[2]);
+      if (!(ci > 0 && cj > 0)) return LD(-1);  // not wholly facing: no far pair, no smooth reference
+      sum += ci * cj / (r2 * r2);
+    }
+  return sum / std::numbers::pi_v<LD>;
+}
+
+// Random wholly facing pairs far apart (centres 6 to 60 sides apart, any
+// orientation down to cosines of 0.05, skewed and unequal parallelograms,
+// some twisted quads): each entry's estimate covers its error at every
+// tolerance, however the rule picked its order.
+TEST(FarField, RandomFacingPairsAreWithinTheirEstimates) {
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  auto unit = [&] {
+    for (;;) {
+      const Vec3 v(U(rng), U(rng), U(rng));
+      if (v.norm() > 0.1 && v.norm() < 1) return Vec3(v.normalized());
+    }
+  };
+  int checked = 0, over = 0;
+  double worst = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Vec3 dir = unit();
+    const double D = 6.0 * std::pow(10.0, 0.5 + 0.5 * U(rng));
+    // Normals: facing along the line of centres, cosines from 0.05 to 1.
+    auto tilt = [&](const Vec3& axis) {
+      const double c = 0.05 + 0.95 * (0.5 + 0.5 * U(rng));
+      const Vec3 side = (unit().cross(axis)).normalized();
+      return Vec3(c * axis + std::sqrt(1 - c * c) * side);
+    };
+    const Vec3 na = tilt(dir), nb = tilt(-dir);
+    const bool twisted = trial % 4 == 3;
+    auto quad = [&](const Vec3& c, const Vec3& n, double size) {
+      const Vec3 e1 = n.cross(unit()).normalized(), e2 = n.cross(e1);
+      const Vec3 u = size * e1, v = size * (1 + 0.5 * U(rng)) * (e2 + 0.4 * U(rng) * e1);
+      // u × v = size² … (e1 × e2) = n: front along n
+      const Vec3 lift = twisted ? Vec3(0.15 * size * n) : Vec3::Zero();
+      const Vec3 c0 = c - 0.5 * u - 0.5 * v;
+      std::array<P3, 4> q;
+      const Vec3 corners[4] = {c0 - lift, c0 + u + lift, c0 + u + v - lift, c0 + v + lift};
+      for (int k = 0; k < 4; ++k) q[k] = {corners[k].x(), corners[k].y(), corners[k].z()};
+      return q;
+    };
+    RandomPair p{quad(Vec3::Zero(), na, 1.0), quad(D * dir, nb, trial % 3 == 0 ? 0.3 + 2 * (0.5 + 0.5 * U(rng)) : 1.0)};
+    const reference::LD ref = reference_exchange(p);
+    if (!(ref > 0)) continue;  // partly back-facing: not what this test is about
+    auto yaml = [](const char* name, const std::array<P3, 4>& q) {
+      return fmt::format("  - {{name: {}, type: quad, vertices: [[{:.17g}, {:.17g}, {:.17g}], [{:.17g}, {:.17g}, {:.17g}], "
+                         "[{:.17g}, {:.17g}, {:.17g}], [{:.17g}, {:.17g}, {:.17g}]]}}\n",
+                         name, q[0][0], q[0][1], q[0][2], q[1][0], q[1][1], q[1][2], q[2][0], q[2][1], q[2][2],
+                         q[3][0], q[3][1], q[3][2]);
+    };
+    for (const char* tolerance : {"1.0e-6", "1.0e-10"}) {
+      const std::string text = fmt::format("solver: {{tolerance: {}, enforce: none}}\nsurfaces:\n", tolerance) +
+                               yaml("a", p.a) + yaml("b", p.b);
+      const Scene scene = parse_scene(text, "pair.yaml");
+      ComputeOptions opt;
+      opt.solver = scene.solver;
+      const ViewFactorResult r = compute_view_factors(scene, opt);
+      ASSERT_EQ(r.view_factors.rows(), 2);
+      const double err = std::abs(r.view_factors(0, 1) - double(ref / reference::LD(r.patch_area[0])));
+      const double est = r.error_estimates(0, 1);
+      ++checked;
+      over += err > est;
+      worst = std::max(worst, err / est);
+    }
+  }
+  EXPECT_GT(checked, 150);
+  EXPECT_EQ(over, 0) << "worst error / estimate " << worst;
 }
 
 TEST(FarField, BoxSeenFromOutsideIsCulledEntirely) {
