@@ -145,7 +145,8 @@ class AreaIntegrator {
 
 }  // namespace
 
-Quad::Quad(const std::array<Vec3, 4>& p) : p_(p), planar_(false), area_(0) {
+Quad::Quad(const std::array<Vec3, 4>& p)
+    : p_(p), map_{p[0], p[1] - p[0], p[3] - p[0], p[0] - p[1] + p[2] - p[3]}, planar_(false), area_(0) {
   for (const Vec3& v : p)
     if (!detail::finite(v)) detail::fail("quad", "vertices must be finite");
   double size = 0;

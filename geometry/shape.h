@@ -21,6 +21,11 @@ struct SurfacePoint {
   Vec3 x, xu, xv;
 };
 
+// x(u, v) = a + b u + c v + d u v: a bilinear map (the quad).
+struct BilinearMap {
+  Vec3 a, b, c, d;
+};
+
 // Axis-aligned bounding box.
 struct Bounds {
   Vec3 lo, hi;
@@ -50,6 +55,9 @@ class Shape {
   // four corner points (affine and bilinear maps): lets the solver bound a
   // region by 4 points instead of its bounding box.
   virtual bool hull_is_corners() const { return false; }
+  // The map's coefficients when it is bilinear (quads), else null: lets the
+  // solver cut a non-planar patch's view of its own surface exactly.
+  virtual const BilinearMap* bilinear_map() const { return nullptr; }
   // True when the map is affine (x_u and x_v constant): a patch's area and
   // centroid then follow from its box in closed form.
   virtual bool affine() const { return false; }

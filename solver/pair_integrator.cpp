@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "solver/ball_clearance.h"
+#include "solver/bilinear_self_view.h"
 #include "solver/contour_view.h"
 #include "solver/gauss_legendre.h"
 #include "solver/generator_contact.h"
@@ -253,8 +254,29 @@ bool cut_along_generators(const Region& outer, const Region& inner) {
 }
 
 // What the contour inner integral covers: all of the inner region, all of it
-// with the outer cell part of it (self-view), or its part facing each point.
-enum class Inner { whole, self, facing_part, cut_facing_part, whole_sphere, clipped_sphere, sphere_piece };
+// with the outer cell part of it (self-view), or its part facing each point
+// (of a curved body, or of the outer point's own bilinear surface).
+enum class Inner {
+  whole, self, facing_part, cut_facing_part, whole_sphere, clipped_sphere, sphere_piece, bilinear_part
+};
+
+// Outer Gauss terms for a region of the inner region's own bilinear surface:
+// each point's view of the quadrants it faces (bilinear_self_view.h), in
+// sample_box's order (u fastest).
+void bilinear_terms(const Region& outer, const Region& inner, int order, double per_area, int64_t& evals,
+                    std::vector<double>& terms) {
+  const GaussRule& g = gauss_legendre(order);
+  const ParamBox& b = outer.box;
+  const double scale = b.du() * b.dv();
+  terms.resize(order * order);
+  for (int j = 0; j < order; ++j)
+    for (int i = 0; i < order; ++i) {
+      const double u = b.u0 + g.x[i] * b.du(), v = b.v0 + g.x[j] * b.dv();
+      const SurfacePoint s = outer.shape->eval(u, v);
+      const double normal = s.xu.cross(s.xv).norm(), weight = scale * g.w[i] * g.w[j];
+      terms[j * order + i] = weight * point_to_bilinear_part(inner, u, v, per_area * normal, evals);
+    }
+}
 
 double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, int64_t& evals,
                         Unresolved* parts) {
@@ -278,10 +300,15 @@ double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, i
 double contour_pair(const Region& outer, const Region& inner, Inner kind, int order, double budget,
                     int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr) {
   PointSet pts;
-  sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
   // Each point's inner value to a share of the budget, spread by weight.
   const double per_area = kContourInnerShare * budget / std::max(outer.area, 1e-300);
-  std::vector<double> terms(pts.size());
+  std::vector<double> terms;
+  if (kind == Inner::bilinear_part) {
+    bilinear_terms(outer, inner, order, per_area, evals, terms);
+  } else {
+    sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
+    terms.resize(pts.size());
+  }
   int cases_seen = 0;  // bit per SphereInView
   int first_layout = -1;
   bool layouts_differ = false;
@@ -344,6 +371,21 @@ void split_towards_edges(const Region& cell, const ParamBox& whole, Region& c1, 
   else x.v1 = y.v0 = 0.5 * (b.v0 + b.v1);
   c1 = make_region(*cell.shape, cell.sign, x);
   c2 = make_region(*cell.shape, cell.sign, y);
+}
+
+// Splits `r` at the first of `lines`' u or v edges strictly inside its box;
+// false when none is.
+bool split_at_lines(const Region& r, const ParamBox& lines, Region& c1, Region& c2) {
+  ParamBox x = r.box, y = r.box;
+  const auto inside = [](double t, double lo, double hi) { return t > lo && t < hi; };
+  if (inside(lines.u0, x.u0, x.u1)) x.u1 = y.u0 = lines.u0;
+  else if (inside(lines.u1, x.u0, x.u1)) x.u1 = y.u0 = lines.u1;
+  else if (inside(lines.v0, x.v0, x.v1)) x.v1 = y.v0 = lines.v0;
+  else if (inside(lines.v1, x.v0, x.v1)) x.v1 = y.v0 = lines.v1;
+  else return false;
+  c1 = make_region(*r.shape, r.sign, x);
+  c2 = make_region(*r.shape, r.sign, y);
+  return true;
 }
 
 // Whether `r` comes so close to `other` that its cells should be graded
@@ -582,6 +624,12 @@ struct Recursion {
         }
       }
     }
+    // The inner box's parameter lines through the outer cell: across them
+    // the quadrants' parts of it change shape (a kink). Cut there first.
+    if (kind == Inner::bilinear_part && may_split) {
+      Region c1, c2;
+      if (split_at_lines(outer, inner.box, c1, c2)) return run_halves(c1, c2, inner, kind, budget, depth);
+    }
     int n = kStartContourOrder;
     bool beyond_rule = false;  // the rule's order is above the cap
     if (!self) {
@@ -694,6 +742,12 @@ struct Recursion {
   }
 
   void run(const Region& a, const Region& b, double budget, int depth, int touching_depth) {
+    // Two regions of one non-planar bilinear surface: which point pairs
+    // face each other is known exactly, and so is each point's view.
+    if (same_bilinear_surface(a, b)) {
+      if (bilinear_facing(a, b) == Facing::none) return;
+      return void(run_contour(a, b, Inner::bilinear_part, budget, 0));
+    }
     Facing facing;
     Sight sight(a, b);
     Plan plan = plan_for(a, b, sight, facing);
@@ -835,10 +889,12 @@ PairEstimate integrate_pair(const Region& a, const Region& b, double budget,
 }
 
 PairEstimate integrate_self(const Region& a, double budget, const PairLimits& limits) {
-  // The inside of a sphere, cylinder or cone sees itself whole: exact contour.
-  if (front_sees_whole(a, a)) {
+  // The inside of a sphere, cylinder or cone sees itself whole: exact
+  // contour; a non-planar bilinear patch sees its quadrants, exactly too.
+  const bool bilinear = same_bilinear_surface(a, a);
+  if (bilinear || front_sees_whole(a, a)) {
     Recursion r{limits, {}};
-    r.run_contour(a, a, Inner::self, budget, 0);
+    r.run_contour(a, a, bilinear ? Inner::bilinear_part : Inner::self, budget, 0);
     return r.total;
   }
   // S(P, P) = S(P1, P1) + S(P2, P2) + 2 S(P1, P2), down to a few levels; the
