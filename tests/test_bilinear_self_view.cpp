@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/scene.h"
@@ -137,6 +138,35 @@ TEST_P(BilinearSelfView, OnePatchAndTwoByTwoGrid) {
   for (double tol : {1e-6, 1e-8}) {
     expect_grid(c, 1, whole, tol);
     expect_grid(c, 2, two, tol);
+  }
+}
+
+// Patches apart on a [3, 3] grid (the reference for all 45 pairs would take
+// most of the suite's budget): across a corner (every point pair faces),
+// along a row and a column (the quadrants cut them), a knight's move;
+// every zero entry exactly zero.
+TEST_P(BilinearSelfView, PatchesApartOnAThreeByThreeGrid) {
+  const QuadCase& c = *GetParam();
+  const reference::BilinearQuad q = reference_of(c);
+  const std::vector<Box> boxes = grid(3);
+  struct Entry {
+    int i, j;
+    LD exact;
+  };
+  std::vector<Entry> entries;
+  for (const auto [i, j] : {std::pair{0, 8}, {2, 6}, {0, 2}, {0, 6}, {0, 5}, {3, 8}}) {
+    const LD s = reference::quad_exchange(q, boxes[i], boxes[j]);
+    entries.push_back({i, j, s / reference::quad_area(q, boxes[i])});
+    entries.push_back({j, i, s / reference::quad_area(q, boxes[j])});
+  }
+  for (double tol : {1e-6, 1e-8}) {
+    const ViewFactorResult r = solve(scene_of(c, 3), tol);
+    for (const Entry& e : entries) {
+      const double f = r.view_factors(e.i, e.j), err = std::abs(f - double(e.exact));
+      EXPECT_LE(err, tol) << e.i << " -> " << e.j << ": " << f << " exact " << double(e.exact);
+      EXPECT_GE(r.error_estimates(e.i, e.j), err) << e.i << " -> " << e.j;
+      if (e.exact == 0) EXPECT_EQ(f, 0.0) << e.i << " -> " << e.j;
+    }
   }
 }
 
