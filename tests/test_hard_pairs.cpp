@@ -17,6 +17,7 @@
 #include "tests/hard_pair_references.h"
 #include "tests/parallel_cylinder_reference.h"
 #include "tests/result_checks.h"
+#include "tests/sphere_cylinder_reference.h"
 #include "tests/sphere_pair_reference.h"
 
 namespace vfs {
@@ -106,6 +107,33 @@ TEST(HardPairReferences, CylinderOnAPlaneMatchesThe2DLimit) {
               double(std::atan(3.0L) / kPi), 1e-14);
   EXPECT_NEAR(double(cylinder_patch_to_floor(2, 2, 0, 1, 0, 2 * kPi, -far, far, 0, 5)),
               double(std::atan(2.5L) / (2 * kPi)), 1e-14);
+}
+
+// The sphere-beside-a-cylinder reference: its element formula (closed form)
+// against the direction-space integral of sphere_pair_reference.h (a
+// numeric integral of the same view: whole ball, partly and not at all in
+// front of the element, touching included), and the whole cylinder far
+// from the ball against the far-field limit: a ball radiates like a point
+// source, so A_cyl F = 4πR² · (2 R_c h)/(4π D²) · (1 + π/(4D) + O(D⁻²)),
+// the second term from the distance to the near side varying as cos ψ.
+TEST(HardPairReferences, SphereBesideACylinder) {
+  using namespace reference;
+  for (LD H : {1.0L, 1.000001L, 1.01L, 1.5L, 3.0L, 20.0L})
+    for (int k = 0; k <= 24; ++k) {
+      const LD phi = kPi * k / 24, d = H, h = d * std::cos(phi);
+      const LD closed = point_to_ball_closed_form(1, d * d - 1, h, d * d - h * h, 1 - h);
+      EXPECT_NEAR(double(closed), double(point_to_ball(std::asin(1 / d), phi)), 1e-16) << H << " " << phi;
+    }
+  for (LD D : {1e3L, 1e4L}) {
+    const LD exchange = cylinder_patch_to_ball(1, 1, D, 0, -2, 2, 0, 2 * kPi) * 8 * kPi;
+    EXPECT_NEAR(double(exchange / (8 / (D * D)) - 1), double(kPi / (4 * D)), double(3 / (D * D))) << D;
+  }
+  // Cut differently (the patch in 2 × 3 pieces), the same sum.
+  LD pieces = 0;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 3; ++b)
+      pieces += cylinder_patch_to_ball(1, 1, 2, 0, a, a + 1, kPi / 6 * b, kPi / 6 * (b + 1)) / 6;
+  EXPECT_NEAR(double(pieces), double(cylinder_patch_to_ball(1, 1, 2, 0, 0, 2, 0, kPi / 2)), 1e-16);
 }
 
 // Inside a sphere every kernel value is 1/(4πR²): F_ij = A_j/(4πR²) for
