@@ -9,6 +9,7 @@
 #include "solver/gauss_legendre.h"
 #include "solver/generator_contact.h"
 #include "solver/kernel.h"
+#include "solver/nearest_parameters.h"
 #include "solver/point_set.h"
 #include "solver/point_to_region.h"
 #include "solver/polygon_edge_reach.h"
@@ -275,10 +276,13 @@ double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, i
 // given, gets where the sum is unresolved.
 // `kinked`, if given, is set when the outer points see a clipped sphere in
 // different cases (whole, part, none): the outer integrand has a kink inside.
+// `corner` (0–3, bit 0 the u1 side, bit 1 the v1 side), if given: the Duffy
+// rule about that corner of the outer box instead (no `parts`).
 double contour_pair(const Region& outer, const Region& inner, Inner kind, int order, double budget,
-                    int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr) {
+                    int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr, int corner = -1) {
   PointSet pts;
-  sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
+  if (corner >= 0) sample_box_duffy(*outer.shape, outer.sign, outer.box, corner & 1, corner & 2, order, pts);
+  else sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
   // Each point's inner value to a share of the budget, spread by weight.
   const double per_area = kContourInnerShare * budget / std::max(outer.area, 1e-300);
   std::vector<double> terms(pts.size());
@@ -323,7 +327,7 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
   // Each term is |m| F(p → part of inner) ≥ 0; a contour around a sliver
   // the point barely sees can round to −1e-18 (a cone patch on a plate cell).
   for (double& t : terms) t = std::max(t, 0.0);
-  if (parts) *parts = unresolved_parts(terms, order);
+  if (parts && corner < 0) *parts = unresolved_parts(terms, order);
   if (kinked) *kinked = (cases_seen & (cases_seen - 1)) != 0 || layouts_differ;
   double sum = 0.0;
   for (double t : terms) sum += t;
@@ -376,6 +380,44 @@ bool split_at_line(const Region& r, const Vec3& point, const Vec3& normal, Regio
   } else {
     return false;
   }
+  c1 = make_region(*r.shape, r.sign, x);
+  c2 = make_region(*r.shape, r.sign, y);
+  return true;
+}
+
+// Whether the parametrisation is regular at (u, v): not at (or, to the
+// contact's tolerance, next to) a disk's centre or a sphere's pole, where a
+// whole parameter edge maps to the point and the (r, angle) box is already
+// polar about it. (Splitting there would cut at an arbitrary angle, and
+// again in each half: touching spheres with the contact at the poles ran
+// minutes instead of 0.5 s.)
+bool regular_at(const Shape& shape, double u, double v) {
+  const SurfacePoint s = shape.eval(u, v);
+  const double scale = std::max(s.xu.squaredNorm(), s.xv.squaredNorm());
+  return s.xu.cross(s.xv).norm() > 1e-9 * scale;
+}
+
+// The corner of `r`'s box (as contour_pair numbers them) that lies at
+// `point` where the parametrisation is regular, or −1.
+int corner_at(const Region& r, const Vec3& point, double tol) {
+  for (int c = 0; c < 4; ++c) {
+    const double u = c & 1 ? r.box.u1 : r.box.u0, v = c & 2 ? r.box.v1 : r.box.v0;
+    if ((r.shape->eval(u, v).x - point).norm() <= tol) return regular_at(*r.shape, u, v) ? c : -1;
+  }
+  return -1;
+}
+
+// Splits `r` at the parameter line u = u_at (or, if that is not strictly
+// inside, v = v_at): a contact point there becomes a corner of both halves.
+bool split_at_parameters(const Region& r, double u_at, double v_at, Region& c1, Region& c2) {
+  const ParamBox& b = r.box;
+  const auto inside = [](double t, double lo, double hi) {
+    return t > lo + 1e-9 * (hi - lo) && t < hi - 1e-9 * (hi - lo);
+  };
+  ParamBox x = b, y = b;
+  if (inside(u_at, b.u0, b.u1)) x.u1 = y.u0 = u_at;
+  else if (inside(v_at, b.v0, b.v1)) x.v1 = y.v0 = v_at;
+  else return false;
   c1 = make_region(*r.shape, r.sign, x);
   c2 = make_region(*r.shape, r.sign, y);
   return true;
@@ -529,6 +571,7 @@ struct Recursion {
     // whose contact is a corner of four patches: rows 6.5e-7 off, estimates
     // 5.6e-7): it is widened as for a kink.
     bool at_contact = false;
+    int contact_corner = -1;      // the corner of the cell at a touching ball's contact
     bool clear_of_ball = false;  // the cell's gap to the ball at least a quarter of its size
     if (kind == Inner::sphere_piece) {
       const BallClearance clear = ball_clearance(outer, inner.shape->enclosing_body());
@@ -537,6 +580,22 @@ struct Recursion {
       const Vec3 foot = clear.foot;
       const Vec3 off = (outer.aabb.lo - foot).cwiseMax(foot - outer.aabb.hi).cwiseMax(0.0);
       at_contact = clear.known && g <= 0 && off.norm() <= 1e-12 * (1 + foot.norm());
+      // There the outer integrand's limit depends on the direction from
+      // the contact (F → F₀(direction) where the two bodies' curvatures
+      // differ: a ball against a cylinder's side), which no tensor rule
+      // resolves: halving the cell halves its error as it halves the budget
+      // (a ball against a cylinder's side: cells thinned to 3e-5 × 4e-10 at
+      // the depth limit, 1.2e-5 estimated, uncertified). Cut the cell at the
+      // contact so that it is a corner, and take the Duffy rule about it.
+      if (at_contact) {
+        const double tol = 1e-12 * (1 + foot.norm());
+        contact_corner = corner_at(outer, foot, tol);
+        double u, v;
+        Region c1, c2;
+        if (contact_corner < 0 && may_split && nearest_parameters(*outer.shape, outer.box, foot, tol, u, v) &&
+            regular_at(*outer.shape, u, v) && split_at_parameters(outer, u, v, c1, c2))
+          return run_halves(c1, c2, inner, kind, budget, depth);
+      }
       if (may_split && clear.known && g > 0 && std::max(outer.len_u, outer.len_v) > 4 * g && off.norm() < 4 * g) {
         Region c1, c2;
         split_region(outer, c1, c2);
@@ -597,10 +656,21 @@ struct Recursion {
     PairEstimate e;
     Unresolved parts;
     bool kinked = false;
-    const double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations);
-    const double hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked);
-    e.value = hi;
+    double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations, nullptr, nullptr, contact_corner);
+    double hi =
+        contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked, contact_corner);
     double diff = std::abs(hi - lo);
+    // The Duffy rule at the contact converges geometrically (the integrand
+    // is smooth in its variables): raise its order to the cap before
+    // splitting, which would halve the error only as it halves the budget.
+    while (contact_corner >= 0 && kKinkSafety * diff + kContourInnerShare * budget > budget &&
+           n + 4 <= kMaxContourOrder) {
+      n += 2;
+      lo = hi;
+      hi = contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked, contact_corner);
+      diff = std::abs(hi - lo);
+    }
+    e.value = hi;
     // A silhouette generator of a cylinder or cone crossing the inner box's
     // edge inside the cell (F ~ x₊² across that curve) makes convergence
     // algebraic and uneven: orders 5 and 7 agreed to 1e-9 on a cell 7e-7
@@ -649,6 +719,14 @@ struct Recursion {
     // down to the depth limit: 2^10 uncertified leaves per pair.)
     if (self) {
       split_towards_edges(outer, inner.box, c1, c2);
+    } else if (contact_corner >= 0) {
+      // Across the longer side, so that the contact cell stays square (its
+      // rule's error scales with its area); the contact's half last.
+      split_region(outer, c1, c2);
+      const double cu = contact_corner & 1 ? outer.box.u1 : outer.box.u0;
+      const double cv = contact_corner & 2 ? outer.box.v1 : outer.box.v0;
+      const ParamBox& b1 = c1.box;
+      if (b1.u0 <= cu && cu <= b1.u1 && b1.v0 <= cv && cv <= b1.v1) std::swap(c1, c2);
     } else {
       ParamBox x = outer.box, y = outer.box;
       if (parts.u >= parts.v) x.u1 = y.u0 = 0.5 * (x.u0 + x.u1);

@@ -29,4 +29,21 @@ void sample_box(const Shape& shape, double sign, const ParamBox& box, int nu, in
   }
 }
 
+void sample_box_duffy(const Shape& shape, double sign, const ParamBox& box, bool high_u, bool high_v,
+                      int n, PointSet& out) {
+  const GaussRule& r = gauss_legendre(n);
+  // From the corner, signed edge lengths along u and v (fractions of them).
+  const double cu = high_u ? box.u1 : box.u0, cv = high_v ? box.v1 : box.v0;
+  const double eu = high_u ? -box.du() : box.du(), ev = high_v ? -box.dv() : box.dv();
+  const double scale = sign * box.du() * box.dv();
+  for (int tri = 0; tri < 2; ++tri)
+    for (int b = 0; b < n; ++b)
+      for (int a = 0; a < n; ++a) {
+        const double s = r.x[a], t = r.x[b] * s;  // along the diagonal, across it
+        const double fu = tri == 0 ? s : t, fv = tri == 0 ? t : s;
+        const SurfacePoint p = shape.eval(cu + fu * eu, cv + fv * ev);
+        out.push(p.x, (scale * r.w[a] * r.w[b] * s) * p.xu.cross(p.xv));
+      }
+}
+
 }  // namespace vfs

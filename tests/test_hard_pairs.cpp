@@ -395,8 +395,13 @@ TEST_P(HardPairs, TwoTouchingSpheres) { expect_two_spheres(1, 2, true, 1, 1, Get
 TEST_P(HardPairs, TouchingSpheresOneTenTheOther) { expect_two_spheres(10, 11, true, 1, 1, GetParam()); }
 TEST_P(HardPairs, TouchingSpheresContactAtPoles) { expect_two_spheres(1, 2, true, 2, 4, GetParam()); }
 TEST_P(HardPairs, SpheresAtGap1e3ContactAtPoles) { expect_two_spheres(1, 2.001L, true, 2, 4, GetParam()); }
-// At 1e-6 only: 3.5 s on one core (at 1e-8 about 20 s; docs/accuracy.md).
-TEST(HardPairsAt1e6, TouchingSpheresContactAtAPatchCorner) { expect_two_spheres(1, 2, false, 2, 4, 1e-6); }
+// The contact at a corner of four patches of each sphere: 0.1-1.3 s on one
+// core since acc-9s's Duffy rule at the contact (3-21 s before, the 1 : 10
+// pair uncertified; docs/accuracy.md).
+TEST_P(HardPairs, TouchingSpheresContactAtAPatchCorner) { expect_two_spheres(1, 2, false, 2, 4, GetParam()); }
+TEST_P(HardPairs, TouchingSpheresOneTenTheOtherContactAtAPatchCorner) {
+  expect_two_spheres(10, 11, false, 2, 4, GetParam());
+}
 
 // Two parallel unit cylinders of height 2, centres D apart along x
 // (touching along a line at D = 2), ref x, each with a [2, 4] grid (or one
@@ -429,6 +434,42 @@ surfaces:
       expect_patch_to_surface(r, r.first_patch[s] + k, 1 - s, facing ? V : 0, tol);
     }
 }
+
+// A unit ball beside the side of a unit cylinder (axis z, z ∈ [−2, 2]),
+// touching it (gap 0) or `gap` away, its centre at angle `beta` from the
+// x axis (the cylinder's φ = 0), height 0; grids [nh, nf] on the cylinder,
+// [2, 4] on the ball. Each cylinder patch → the ball against the
+// long-double reference (tests/sphere_cylinder_reference.h), and both
+// surface factors (reciprocity: A_ball = 4π, A_cyl = 8π).
+void expect_sphere_beside_cylinder(LD gap, LD beta_deg, int nh, int nf, double tol) {
+  const LD beta = beta_deg * kPi / 180, rho = 2 + gap;
+  const ViewFactorResult r = solve("surfaces:\n  - {name: ball, type: sphere, center: [" + num(rho * std::cos(beta)) +
+                                       ", " + num(rho * std::sin(beta)) +
+                                       ", 0], radius: 1, patches: [2, 4]}\n"
+                                       "  - {name: cyl, type: cylinder, center: [0, 0, -2], axis: [0, 0, 1], "
+                                       "radius: 1, height: 4, patches: " + grid(nh, nf) + "}\n",
+                                   tol);
+  expect_sane(r);
+  LD total = 0;
+  for (int64_t k = 0; k < r.patch_count[1]; ++k) {
+    const int i = int(k % nh), j = int(k / nh);
+    const LD z0 = -2 + 4 * LD(i) / nh, z1 = -2 + 4 * LD(i + 1) / nh;
+    const LD f0 = 2 * kPi * j / nf - beta, f1 = 2 * kPi * (j + 1) / nf - beta;  // from the ball's direction
+    const LD f = reference::cylinder_patch_to_ball(1, 1, rho, 0, z0, z1, f0, f1);
+    expect_patch_to_surface(r, r.first_patch[1] + k, 0, f, tol);
+    total += f / (nh * nf);
+  }
+  expect_surface(r, 1, 0, total, tol);
+  expect_surface(r, 0, 1, 2 * total, tol);
+}
+// The contact at a corner of four patches of each surface, and inside a
+// cylinder patch (0.4-0.7 s at 1e-6, 2.3 s at 1e-8 on one core); at gap
+// 1e-3 at 1e-6 only (3.1 s; docs/accuracy.md, "acc-9s").
+TEST_P(HardPairs, SphereTouchingACylindersSide) { expect_sphere_beside_cylinder(0, 0, 2, 4, GetParam()); }
+TEST_P(HardPairs, SphereTouchingACylindersSideInsideAPatch) {
+  expect_sphere_beside_cylinder(0, 60, 3, 3, GetParam());
+}
+TEST(HardPairsAt1e6, SphereAtGap1e3BesideACylindersSide) { expect_sphere_beside_cylinder(1e-3L, 0, 2, 4, 1e-6); }
 
 // A body (one scene line, `patches` patches) lying on the 4 × 6 floor of
 // [nx, ny] patches: every entry both ways and both surface factors against
