@@ -530,19 +530,19 @@ struct Recursion {
     // 5.6e-7): it is widened as for a kink.
     bool at_contact = false;
     bool clear_of_ball = false;  // the cell's gap to the ball at least a quarter of its size
+    BallClearance clear;         // of a sphere piece's ball from the outer carrier
+    const auto to_foot = [&](const Region& c) {
+      return ((c.aabb.lo - clear.foot).cwiseMax(clear.foot - c.aabb.hi).cwiseMax(0.0)).norm();
+    };
     if (kind == Inner::sphere_piece) {
-      const BallClearance clear = ball_clearance(outer, inner.shape->enclosing_body());
+      clear = ball_clearance(outer, inner.shape->enclosing_body());
       const double g = clear.gap;
       clear_of_ball = clear.known && g >= 0.25 * std::max(outer.len_u, outer.len_v);
-      const Vec3 foot = clear.foot;
-      const Vec3 off = (outer.aabb.lo - foot).cwiseMax(foot - outer.aabb.hi).cwiseMax(0.0);
-      at_contact = clear.known && g <= 0 && off.norm() <= 1e-12 * (1 + foot.norm());
-      if (may_split && clear.known && g > 0 && std::max(outer.len_u, outer.len_v) > 4 * g && off.norm() < 4 * g) {
+      const double off = to_foot(outer);
+      at_contact = clear.known && g <= 0 && off <= 1e-12 * (1 + clear.foot.norm());
+      if (may_split && clear.known && g > 0 && std::max(outer.len_u, outer.len_v) > 4 * g && off < 4 * g) {
         Region c1, c2;
         split_region(outer, c1, c2);
-        const auto to_foot = [&](const Region& c) {
-          return ((c.aabb.lo - foot).cwiseMax(foot - c.aabb.hi).cwiseMax(0.0)).norm();
-        };
         if (to_foot(c1) < to_foot(c2)) std::swap(c1, c2);
         return run_halves(c1, c2, inner, kind, budget, depth);
       }
@@ -655,8 +655,12 @@ struct Recursion {
       else x.v1 = y.v0 = 0.5 * (x.v0 + x.v1);
       c1 = make_region(*outer.shape, outer.sign, x);
       c2 = make_region(*outer.shape, outer.sign, y);
-      // The farther half first: it needs less of the budget.
-      if (touches(outer, inner) && sampled_distance(c1, inner) < sampled_distance(c2, inner))
+      // The farther half first: it needs less of the budget. Towards a
+      // touching sphere's contact point by the distance to it (samples of a
+      // large sphere's patch lie far from a small cell that holds it).
+      const bool point_contact = clear.known && clear.gap <= 0;
+      if (point_contact ? to_foot(c1) < to_foot(c2)
+                        : touches(outer, inner) && sampled_distance(c1, inner) < sampled_distance(c2, inner))
         std::swap(c1, c2);
     }
     return run_halves(c1, c2, inner, kind, budget, depth);

@@ -84,6 +84,17 @@ double point_to_sphere_piece(const Vec3& p, const Vec3& m, const Region& q, doub
   // Facing p: (x − c)·(p − c) > R²; in front of p's tangent plane: m·(x − p) > 0.
   const auto facing = [&](const Vec3& x) { return (x - c).dot(pc) - R * R; };
   const auto front = [&](const Vec3& x) { return m.dot(x - p); };
+  // p's tangent plane at the signed distance sd from c. Touching the ball (a
+  // plate under a sphere resting on it) it cuts nothing, but to round-off
+  // it is a double root on the edges through the contact and a circle of
+  // radius ~1e-8 there, and the edge sliver between the split roots counted
+  // or not at random (relative noise 2e-5 in F on a polar cap piece): no cut
+  // then. The cap it could leave is ~1e-12 R high and seen edge-on.
+  const double mn = m.norm();
+  const Vec3 mh = mn > 0 ? Vec3(m / mn) : Vec3::Zero();
+  const double sd = mh.dot(c - p);
+  if (mn > 0 && sd <= -R * (1 - 1e-12)) return 0.0;  // the ball behind the plane
+  const bool plane_cuts = mn > 0 && sd < R * (1 - 1e-12);
   const auto inside_box_at = [&](const Vec3& y) {  // y = x − c
     const double th = std::acos(std::clamp(ax.dot(y) / R, -1.0, 1.0));
     double ph = std::atan2(e2.dot(y), e1.dot(y));
@@ -91,10 +102,17 @@ double point_to_sphere_piece(const Vec3& p, const Vec3& m, const Region& q, doub
     return th >= b.u0 && th <= b.u1 && ph <= b.v1;
   };
   // Where a circle z + r (cos w g1 + sin w g2) on the sphere crosses the
-  // box's latitudes and meridian planes.
+  // box's latitudes and meridian planes. A pole is a point, not an edge: a
+  // circle through it only touches its "latitude", a double root that
+  // round-off splits into two ~1e-8 apart, and the sliver of arc between
+  // them fell inside or outside the box at random (a plate's points, whose
+  // tangent plane touches the sphere at the pole, saw a polar cap piece
+  // with 2e-5 relative noise).
   const auto box_crossings = [&](const Vec3& zc, double r, const Vec3& g1, const Vec3& g2,
                                  std::vector<double>& cuts) {
-    for (double th : {b.u0, b.u1}) trig_roots(r * ax.dot(g1), r * ax.dot(g2), R * std::cos(th) - ax.dot(zc), cuts);
+    for (double th : {b.u0, b.u1})
+      if (th > 0 && th < std::numbers::pi)
+        trig_roots(r * ax.dot(g1), r * ax.dot(g2), R * std::cos(th) - ax.dot(zc), cuts);
     for (double ph : {b.v0, b.v1}) {
       const Vec3 w = -std::sin(ph) * e1 + std::cos(ph) * e2;
       trig_roots(r * w.dot(g1), r * w.dot(g2), -w.dot(zc), cuts);
@@ -113,8 +131,8 @@ double point_to_sphere_piece(const Vec3& p, const Vec3& m, const Region& q, doub
     const double w0 = s.along_phi ? std::min(s.v0, s.v0 + s.dv) : std::min(s.u0, s.u0 + s.du);
     const double w1 = s.along_phi ? std::max(s.v0, s.v0 + s.dv) : std::max(s.u0, s.u0 + s.du);
     const auto at = [&](double w) { return s.along_phi ? q.shape->eval(s.u0, w).x : q.shape->eval(w, s.v0).x; };
-    const std::vector<Trig> conditions{fit_trig([&](double w) { return facing(at(w)); }),
-                                       fit_trig([&](double w) { return front(at(w)); })};
+    std::vector<Trig> conditions{fit_trig([&](double w) { return facing(at(w)); })};
+    if (plane_cuts) conditions.push_back(fit_trig([&](double w) { return front(at(w)); }));
     evaluations += 6;
     for (const auto& [lo, hi] : positive_parts(conditions, w0, w1)) {
       ++pieces;
@@ -139,11 +157,11 @@ double point_to_sphere_piece(const Vec3& p, const Vec3& m, const Region& q, doub
   const Vec3 q0c = q0 - c;
   box_crossings(q0c, rho, f1, f2, cuts);
   // ... and p's tangent plane.
-  trig_roots(rho * m.dot(f1), rho * m.dot(f2), -m.dot(q0 - p), cuts);
+  if (plane_cuts) trig_roots(rho * m.dot(f1), rho * m.dot(f2), -m.dot(q0 - p), cuts);
   std::sort(cuts.begin(), cuts.end());
   const auto inside_box = [&](double t) {
     const Vec3 y = q0c + rho * (std::cos(t) * f1 + std::sin(t) * f2);
-    return inside_box_at(y) && front(c + y) > 0;
+    return inside_box_at(y) && (!plane_cuts || front(c + y) > 0);
   };
   // ∫ m·(R × dR)/|R|² over t ∈ [t1, t2], increasing t:
   // (ρ/L²)[ρ (m·a)(t2 − t1) − h (m·f1 (sin t2 − sin t1) − m·f2 (cos t2 − cos t1))].
@@ -169,32 +187,27 @@ double point_to_sphere_piece(const Vec3& p, const Vec3& m, const Region& q, doub
   // (below π: p is outside the ball). With the front side on its left about
   // the outward normal it runs towards increasing w.
   int chords = 0;
-  const double mn = m.norm();
-  if (mn > 0) {
-    const Vec3 mh = m / mn;
-    const double sd = mh.dot(c - p);
-    if (std::abs(sd) < R) {
-      const Vec3 z = c - sd * mh;
-      const double r = std::sqrt((R - sd) * (R + sd));
-      const Vec3 g1 = (std::abs(mh.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(mh).normalized();
-      const Vec3 g2 = mh.cross(g1);
-      std::vector<double> ws{0.0, kTwoPi};
-      box_crossings(z - c, r, g1, g2, ws);
-      trig_roots(r * g1.dot(pc), r * g2.dot(pc), R * R - (z - c).dot(pc), ws);  // the silhouette
-      std::sort(ws.begin(), ws.end());
-      const auto point = [&](double w) { return Vec3(z + r * (std::cos(w) * g1 + std::sin(w) * g2)); };
-      double swept = 0;
-      for (size_t k = 0; k + 1 < ws.size(); ++k) {
-        const double w1 = ws[k], w2 = ws[k + 1];
-        const Vec3 mid = point(0.5 * (w1 + w2));
-        if (!(w2 > w1) || !inside_box_at(mid - c) || !(facing(mid) > 0)) continue;
-        ++chords;
-        const Vec3 r1 = point(w1) - p, r2 = point(w2) - p;
-        swept += std::atan2(mh.dot(r1.cross(r2)), r1.dot(r2));
-      }
-      sum += body.outward_sign * mn * swept;
-      evaluations += int64_t(ws.size());
+  if (plane_cuts) {
+    const Vec3 z = c - sd * mh;
+    const double r = std::sqrt((R - sd) * (R + sd));
+    const Vec3 g1 = (std::abs(mh.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(mh).normalized();
+    const Vec3 g2 = mh.cross(g1);
+    std::vector<double> ws{0.0, kTwoPi};
+    box_crossings(z - c, r, g1, g2, ws);
+    trig_roots(r * g1.dot(pc), r * g2.dot(pc), R * R - (z - c).dot(pc), ws);  // the silhouette
+    std::sort(ws.begin(), ws.end());
+    const auto point = [&](double w) { return Vec3(z + r * (std::cos(w) * g1 + std::sin(w) * g2)); };
+    double swept = 0;
+    for (size_t k = 0; k + 1 < ws.size(); ++k) {
+      const double w1 = ws[k], w2 = ws[k + 1];
+      const Vec3 mid = point(0.5 * (w1 + w2));
+      if (!(w2 > w1) || !inside_box_at(mid - c) || !(facing(mid) > 0)) continue;
+      ++chords;
+      const Vec3 r1 = point(w1) - p, r2 = point(w2) - p;
+      swept += std::atan2(mh.dot(r1.cross(r2)), r1.dot(r2));
     }
+    sum += body.outward_sign * mn * swept;
+    evaluations += int64_t(ws.size());
   }
   if (layout) *layout = (chords * 16 + arcs) * 16 + pieces;
   return std::max(0.0, -q.sign * sum / kTwoPi);
