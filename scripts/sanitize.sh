@@ -11,12 +11,13 @@
 #                                    the same scenes at several thread counts
 #                                    (95-130 s each sanitized; bit-identity is a
 #                                    property of the unsanitized build anyway)
-#   HardPairs.*/tol1e8, HardPairsFlat.*, HardPairsAt1e6.SphereTouchingADiskWithFinerGrids
+#   HardPairs.*/tol1e8, HardPairsFlat.*, HardPairs.SphereTouchingADiskWithFinerGrids/*
 #                                    the hard scenes at 1e-8, the flat cone, the finer
 #                                    touching grid: the same paths as their 1e-6 runs
 #                                    (which stay), only deeper (25-275 s each sanitized)
-#   HardPairsAt1e6.TouchingSpheresContactAtAPatchCorner, HardPairsAt1e6.ParallelCylinders*
-#                                    touching curved bodies on grids (3.5-5 s unsanitized);
+#   HardPairsAt1e6.TouchingSpheresContactAtAPatchCorner, HardPairsAt1e6.ParallelCylinders*,
+#   HardPairs.TouchingSpheresOneTenTheOtherContactAtAPatchCorner/*
+#                                    touching curved bodies on grids (2-5 s unsanitized);
 #                                    their paths run in the one-patch and pole-contact
 #                                    tests, which stay
 #   examples.consumer_builds_against_installed_package
@@ -25,7 +26,7 @@
 # A sanitizer report fails the test that triggered it (and so this script).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exclude='^examples\.consumer|^Shared/|^Cli\.SameDatasetsForAnyThreadCount$|^Cli\.H5pyFindsEverySpecDataset$|^Determinism\.|^Assembly\.IdenticalForAnyThreadCount$|^Tolerances/HardPairs\..*/tol1e8( |$)|^HardPairsFlat\.|^HardPairsAt1e6\.SphereTouchingADiskWithFinerGrids$|^HardPairsAt1e6\.TouchingSpheresContactAtAPatchCorner|^HardPairsAt1e6\.ParallelCylinders'
+exclude='^examples\.consumer|^Shared/|^Cli\.SameDatasetsForAnyThreadCount$|^Cli\.H5pyFindsEverySpecDataset$|^Determinism\.|^Assembly\.IdenticalForAnyThreadCount$|^Tolerances/HardPairs\..*/tol1e8( |$)|^HardPairsFlat\.|^Tolerances/HardPairs\.SphereTouchingADiskWithFinerGrids/|^Tolerances/HardPairs\.TouchingSpheresOneTenTheOtherContactAtAPatchCorner/|^HardPairsAt1e6\.TouchingSpheresContactAtAPatchCorner|^HardPairsAt1e6\.ParallelCylinders'
 cmake -S . -B build-asan -DVFSOLVE_SANITIZE=ON
 cmake --build build-asan -j2
 ctest --test-dir build-asan --output-on-failure -j2 -E "$exclude"

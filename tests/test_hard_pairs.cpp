@@ -279,8 +279,8 @@ TEST_P(HardPairs, SphereTouchingALargeDisk) { expect_tangent_sphere("[1, 1]", "[
 // 2 h (1/√(r0² + h²) − 1/√(r1² + h²)) / (r1² − r0²); and by the scene's
 // symmetry the sphere patches of one θ band (the sphere's axis is the
 // disk's) send the same share to the disk, within the tolerance.
-void expect_sphere_over_disk_grids(int ball_nu, int ball_nv, int disk_nu, int disk_nv, double gap,
-                                   double tol) {
+ViewFactorResult expect_sphere_over_disk_grids(int ball_nu, int ball_nv, int disk_nu, int disk_nv, double gap,
+                                               double tol) {
   const LD a = 3, h = 1 + LD(gap);
   const ViewFactorResult r = solve(R"(
 surfaces:
@@ -313,11 +313,23 @@ surfaces:
     const double sk = share(k, ek), s0 = share(k % ball_nu, e0);
     EXPECT_LE(std::abs(sk - s0), ek + e0 + 1e-15) << "ball patch " << k;
   }
+  return r;
+}
+
+// Certified: no pair over its share of the tolerance, every entry's
+// estimate within the tolerance (the checks above: and at least its error).
+void expect_certified(const ViewFactorResult& r, double tol) {
+  EXPECT_EQ(r.pairs_hard, 0);
+  EXPECT_LE(r.max_error_estimate, tol);
 }
 TEST_P(HardPairs, SphereTouchingADiskWithPatchGrids) { expect_sphere_over_disk_grids(3, 5, 2, 3, 0, GetParam()); }
-// At 1e-6 only: at 1e-8 these take 10 s (gap) and 2 min (finer grids, 11
-// pairs uncertified; docs/accuracy.md).
-TEST(HardPairsAt1e6, SphereTouchingADiskWithFinerGrids) { expect_sphere_over_disk_grids(4, 8, 3, 4, 0, 1e-6); }
+// Every disk point's tangent plane touches the sphere at the bottom pole,
+// a corner of the polar patches (acc-9c: 11 pairs uncertified at 1e-8
+// before; 8 s on one core at 1e-8 now).
+TEST_P(HardPairs, SphereTouchingADiskWithFinerGrids) {
+  expect_certified(expect_sphere_over_disk_grids(4, 8, 3, 4, 0, GetParam()), GetParam());
+}
+// At 1e-6 only: at 1e-8 this takes 10 s (docs/accuracy.md).
 TEST(HardPairsAt1e6, SphereAtGap1e3OverADiskWithPatchGrids) {
   expect_sphere_over_disk_grids(3, 5, 2, 3, 1e-3, 1e-6);
 }
@@ -332,7 +344,7 @@ std::string grid(int a, int b) { return "[" + std::to_string(a) + ", " + std::to
 // (ref x), a corner of four patches of a [2, 4] grid, whose union is the
 // hemisphere facing the other sphere. References: the band → sphere
 // integral in direction space (tests/sphere_pair_reference.h).
-void expect_two_spheres(LD r2, LD D, bool pole, int nu, int nv, double tol) {
+ViewFactorResult expect_two_spheres(LD r2, LD D, bool pole, int nu, int nv, double tol) {
   const std::string axes = pole ? "axis: [1, 0, 0], ref: [0, 1, 0]" : "axis: [0, 0, 1], ref: [1, 0, 0]";
   const std::string patches = grid(nu, nv);
   const ViewFactorResult r = solve(R"(
@@ -346,7 +358,8 @@ surfaces:
   const LD f = reference::sphere_to_sphere(1, r2, D);
   expect_surface(r, 0, 1, f, tol);
   expect_surface(r, 1, 0, f / (r2 * r2), tol);  // reciprocity: A_a/A_b = 1/r2²
-  ASSERT_TRUE(pole || (nu == 2 && nv == 4));
+  EXPECT_TRUE(pole || (nu == 2 && nv == 4));
+  if (!pole && !(nu == 2 && nv == 4)) return r;
   for (int s = 0; s < 2; ++s) {
     const LD ra = s ? r2 : 1, rb = s ? 1 : r2;
     std::map<std::pair<LD, LD>, LD> bands;  // each band's reference once
@@ -362,6 +375,7 @@ surfaces:
       expect_patch_to_surface(r, r.first_patch[s] + k, 1 - s, bands[{t0, t1}], tol);
     }
   }
+  return r;
 }
 TEST_P(HardPairs, TwoTouchingSpheres) { expect_two_spheres(1, 2, true, 1, 1, GetParam()); }
 TEST_P(HardPairs, TouchingSpheresOneTenTheOther) { expect_two_spheres(10, 11, true, 1, 1, GetParam()); }
@@ -369,6 +383,12 @@ TEST_P(HardPairs, TouchingSpheresContactAtPoles) { expect_two_spheres(1, 2, true
 TEST_P(HardPairs, SpheresAtGap1e3ContactAtPoles) { expect_two_spheres(1, 2.001L, true, 2, 4, GetParam()); }
 // At 1e-6 only: 3.5 s on one core (at 1e-8 about 20 s; docs/accuracy.md).
 TEST(HardPairsAt1e6, TouchingSpheresContactAtAPatchCorner) { expect_two_spheres(1, 2, false, 2, 4, 1e-6); }
+// Radii 1 and 10, the contact at a corner of four patches of each (acc-9c:
+// 8.7e-6 estimates and a row 1.1e-6 off at 1e-6 before; 2 s and 5 s on one
+// core now).
+TEST_P(HardPairs, TouchingSpheresOneTenTheOtherContactAtAPatchCorner) {
+  expect_certified(expect_two_spheres(10, 11, false, 2, 4, GetParam()), GetParam());
+}
 
 // Two parallel unit cylinders of height 2, centres D apart along x
 // (touching along a line at D = 2), ref x, each with a [2, 4] grid (or one
