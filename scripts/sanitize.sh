@@ -15,8 +15,7 @@
 #                                    the hard scenes at 1e-8, the flat cone, the finer
 #                                    touching grid: the same paths as their 1e-6 runs
 #                                    (which stay), only deeper (25-275 s each sanitized)
-#   HardPairsAt1e6.TouchingSpheresContactAtAPatchCorner, HardPairsAt1e6.ParallelCylinders*,
-#   HardPairs.TouchingSpheresOneTenTheOtherContactAtAPatchCorner/*
+#   HardPairs.TouchingSpheres*ContactAtAPatchCorner/*, HardPairsAt1e6.ParallelCylinders*
 #                                    touching curved bodies on grids (2-5 s unsanitized);
 #                                    their paths run in the one-patch and pole-contact
 #                                    tests, which stay
@@ -26,7 +25,7 @@
 # A sanitizer report fails the test that triggered it (and so this script).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exclude='^examples\.consumer|^Shared/|^Cli\.SameDatasetsForAnyThreadCount$|^Cli\.H5pyFindsEverySpecDataset$|^Determinism\.|^Assembly\.IdenticalForAnyThreadCount$|^Tolerances/HardPairs\..*/tol1e8( |$)|^HardPairsFlat\.|^Tolerances/HardPairs\.SphereTouchingADiskWithFinerGrids/|^Tolerances/HardPairs\.TouchingSpheresOneTenTheOtherContactAtAPatchCorner/|^HardPairsAt1e6\.TouchingSpheresContactAtAPatchCorner|^HardPairsAt1e6\.ParallelCylinders'
+exclude='^examples\.consumer|^Shared/|^Cli\.SameDatasetsForAnyThreadCount$|^Cli\.H5pyFindsEverySpecDataset$|^Determinism\.|^Assembly\.IdenticalForAnyThreadCount$|^Tolerances/HardPairs\..*/tol1e8( |$)|^HardPairsFlat\.|^Tolerances/HardPairs\.SphereTouchingADiskWithFinerGrids/|^Tolerances/HardPairs\.TouchingSpheres(OneTenTheOther)?ContactAtAPatchCorner/|^HardPairsAt1e6\.ParallelCylinders'
 cmake -S . -B build-asan -DVFSOLVE_SANITIZE=ON
 cmake --build build-asan -j2
 ctest --test-dir build-asan --output-on-failure -j2 -E "$exclude"

@@ -381,11 +381,13 @@ TEST_P(HardPairs, TwoTouchingSpheres) { expect_two_spheres(1, 2, true, 1, 1, Get
 TEST_P(HardPairs, TouchingSpheresOneTenTheOther) { expect_two_spheres(10, 11, true, 1, 1, GetParam()); }
 TEST_P(HardPairs, TouchingSpheresContactAtPoles) { expect_two_spheres(1, 2, true, 2, 4, GetParam()); }
 TEST_P(HardPairs, SpheresAtGap1e3ContactAtPoles) { expect_two_spheres(1, 2.001L, true, 2, 4, GetParam()); }
-// At 1e-6 only: 3.5 s on one core (at 1e-8 about 20 s; docs/accuracy.md).
-TEST(HardPairsAt1e6, TouchingSpheresContactAtAPatchCorner) { expect_two_spheres(1, 2, false, 2, 4, 1e-6); }
-// Radii 1 and 10, the contact at a corner of four patches of each (acc-9c:
-// 8.7e-6 estimates and a row 1.1e-6 off at 1e-6 before; 2 s and 5 s on one
-// core now).
+// The contact at a corner of four patches of each (acc-9c: 1 s and 3 s on
+// one core, 3 s and 16 s before, 3 pairs hard at 1e-8 in tan-7).
+TEST_P(HardPairs, TouchingSpheresContactAtAPatchCorner) {
+  expect_certified(expect_two_spheres(1, 2, false, 2, 4, GetParam()), GetParam());
+}
+// Radii 1 and 10 (acc-9c: 8.7e-6 estimates and a row 1.1e-6 off at 1e-6
+// before; 2 s and 5 s on one core now).
 TEST_P(HardPairs, TouchingSpheresOneTenTheOtherContactAtAPatchCorner) {
   expect_certified(expect_two_spheres(10, 11, false, 2, 4, GetParam()), GetParam());
 }
