@@ -142,7 +142,11 @@ reference::LD reference_exchange(const RandomPair& p) {
 // Random wholly facing pairs far apart (centres 6 to 60 sides apart, any
 // orientation down to cosines of 0.05, skewed and unequal parallelograms,
 // some twisted quads): each entry's estimate covers its error at every
-// tolerance, however the rule picked its order.
+// tolerance, however the rule picked its order. (On the rule scaled by
+// the one-point value alone: 8 of the 198 entries checked above their
+// estimates, by up to 2.4 ×; now the worst is 0.53 of its estimate.) No
+// obstruction: a lone twisted quad's self-view would cast rays (not what
+// is tested here).
 TEST(FarField, RandomFacingPairsAreWithinTheirEstimates) {
   std::mt19937_64 rng(20261222);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -186,7 +190,7 @@ TEST(FarField, RandomFacingPairsAreWithinTheirEstimates) {
                          q[3][0], q[3][1], q[3][2]);
     };
     for (const char* tolerance : {"1.0e-6", "1.0e-10"}) {
-      const std::string text = fmt::format("solver: {{tolerance: {}, enforce: none}}\nsurfaces:\n", tolerance) +
+      const std::string text = fmt::format("solver: {{tolerance: {}, enforce: none, obstruction: off}}\nsurfaces:\n", tolerance) +
                                yaml("a", p.a) + yaml("b", p.b);
       const Scene scene = parse_scene(text, "pair.yaml");
       ComputeOptions opt;
