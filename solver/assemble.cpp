@@ -15,6 +15,13 @@ namespace {
 // Share of the tolerance given to the integration of each pair: the estimate
 // is conservative, the rest is margin.
 constexpr double kBudgetShare = 0.25;
+// What the far pairs of one row may add up to in Σ_j F_ij, as a share of
+// the tolerance. Closure scaling moves F_ij by about F_ij times the rows'
+// errors (the estimates of F include the move actually made), so an entry
+// ends within 0.25 tol + 0.5 tol · F_ij ≤ 0.75 tol, F_ij ≤ 1: the rest is
+// left for the float store's rounding and closure's conditioning. (0.25
+// cost 17 % more evaluations on the cube 40 at 1e-6 for the same errors.)
+constexpr double kRowShare = 0.5;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 }  // namespace
 
@@ -26,7 +33,7 @@ AssemblyCounts assemble(const Scene& scene, const PatchLayout& layout,
   int64_t open = 0, hidden = 0, partly = 0, rays = 0;
   // Work of row i is proportional to its pair count n − i.
   Progress progress(options.progress, double(n) * (n + 1) / 2, "pairs");
-  const FarField far(scene, layout, kBudgetShare * options.tolerance);
+  const FarField far(scene, layout, kRowShare * options.tolerance);
   int rows_done = 0;
   // Polled once per pair: a relaxed load costs nothing next to an integration.
   auto stop = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed) != 0; };
