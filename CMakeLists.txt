@@ -86,6 +86,8 @@ option(VFSOLVE_BUILD_BENCH "Build the benchmarks in bench/" ON)
 if(VFSOLVE_BUILD_BENCH)
   add_executable(vfsolve_bench EXCLUDE_FROM_ALL bench/scenes_bench.cpp)
   target_link_libraries(vfsolve_bench PRIVATE vfsolve_core)
+  # The far-field rule's constant against measured Gauss errors (docs/accuracy.md).
+  add_executable(far_rule_ratios EXCLUDE_FROM_ALL bench/far_rule_ratios.cpp)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(kernel_bench EXCLUDE_FROM_ALL bench/kernel_bench.cpp)
