@@ -141,8 +141,9 @@ int run(const RunArgs& a) {
     if (s.order > 0)
       fmt::print("  method: fixed {}-point Gauss (seed 2AI), no error estimate\n", s.order);
     else
-      fmt::print("  estimated error: max {:.3g} per view factor (tolerance {:.3g})\n",
-                 r.max_error_estimate, s.tolerance);
+      fmt::print("  estimated error: max {:.3g} per view factor (tolerance {:.3g}){}\n",
+                 r.max_error_estimate, s.tolerance,
+                 r.max_error_estimate > s.tolerance ? ": above the tolerance, not certified" : "");
     if (s.storage == Storage::sparse)
       fmt::print("  storage: sparse, {} stored view factors ({:.3g} % of N^2)\n",
                  r.view_factors_sparse.nonZeros(),

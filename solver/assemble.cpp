@@ -17,10 +17,12 @@ namespace {
 constexpr double kBudgetShare = 0.25;
 // What the far pairs of one row may add up to in Σ_j F_ij, as a share of
 // the tolerance. Closure scaling moves F_ij by about F_ij times the rows'
-// errors (the estimates of F include the move actually made), so an entry
-// ends within 0.25 tol + 0.5 tol · F_ij ≤ 0.75 tol, F_ij ≤ 1: the rest is
-// left for the float store's rounding and closure's conditioning. (0.25
-// cost 17 % more evaluations on the cube 40 at 1e-6 for the same errors.)
+// errors, and the estimates of F include the move actually made (so they
+// stay honest whatever this is); with near-pair errors small and closure
+// well conditioned an entry is then expected within 0.25 tol + 0.5 tol ·
+// F_ij ≤ 0.75 tol — an expectation, not a bound: a run whose estimate ends
+// above the tolerance says so. (0.25 cost 17 % more evaluations on the
+// cube 40 at 1e-6 for the same errors.)
 constexpr double kRowShare = 0.5;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 }  // namespace

@@ -487,8 +487,9 @@ Residuals residuals(const PackedViewFactors& F, const std::vector<double>& area,
                     const std::vector<double>& f_sums) {
   // Packed: F_ij and F_ji both from the one stored S_ij (no mirror to
   // fetch), so each row's worst is one vector reduction. The worst pair is
-  // then the first column holding the maximum in the first row holding it:
-  // the pair a serial scan finds, for any thread count.
+  // then sought in the first row holding the maximum, at its first column
+  // holding that row's largest: a row-major scan's pair, for any thread
+  // count (the dense path's tiled scan may name another on exact ties).
   Residuals r;
   note_closure(r, f_sums);
   const int64_t n = F.size();
@@ -506,13 +507,18 @@ Residuals residuals(const PackedViewFactors& F, const std::vector<double>& area,
       for (int64_t j = i + 1; j < n; ++j) w = std::max(w, error(i, j, double(row[j])));
       worst[size_t(i)] = w;
     }
-    for (int64_t i = 0; i < n; ++i) {
-      if (!(worst[size_t(i)] > r.max_reciprocity)) continue;
-      const auto* row = s + packed_base(n, i);
-      for (int64_t j = i + 1; j < n; ++j)
-        note_reciprocity(r, area, i, j, F.from_exchange(i, j, double(row[j])),
-                         F.from_exchange(j, i, double(row[j])));
-    }
+    int64_t at = -1;
+    for (int64_t i = 0; i < n; ++i)
+      if (worst[size_t(i)] > 0 && (at < 0 || worst[size_t(i)] > worst[size_t(at)])) at = i;
+    if (at < 0) return;
+    // One row scanned again, for its column (the largest by the same
+    // expression, first if tied).
+    const auto* row = s + packed_base(n, at);
+    int64_t col = at + 1;
+    for (int64_t j = at + 2; j < n; ++j)
+      if (error(at, j, double(row[j])) > error(at, col, double(row[col]))) col = j;
+    note_reciprocity(r, area, at, col, F.from_exchange(at, col, double(row[col])),
+                     F.from_exchange(col, at, double(row[col])));
   });
   return r;
 }

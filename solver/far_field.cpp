@@ -20,12 +20,11 @@ constexpr double kCertainDelta = 6.0;
 // Towards grazing the one-point value understates the pair: each cosine
 // varies across the other patch by ~ its sine times h/d, which the rule's
 // ρ^(−2n) covers only relative to a cosine of that order. So each cosine c
-// (at the centres) counts as at least c + kGrazing √(1 − c²). Measured
-// (13 692 random facing pairs of planar quads, skewed, unequal, δ ≥ 6,
-// against order-10 Gauss): with the one-point value alone the order-2
-// error reached 47 M ρ⁻⁴ (cosines 0.45 and 0.22), over the rule's 40; with
-// this floor 15.5 M ρ⁻⁴ at most (any order 1–4), the worst at normal
-// incidence, where the floor changes nothing.
+// (at the centres) counts as at least c + kGrazing √(1 − c²). Measured by
+// `build/far_rule_ratios` (order-12 Gauss references; docs/accuracy.md,
+// "Far-field rule"): with the one-point value alone the error reached 166
+// M ρ^(−2n) on 12 373 random facing planar pairs and 156 on cube-like
+// pairs, over the rule's 40; with this floor 16.7 and 17.5 at most.
 constexpr double kGrazing = 0.3;
 
 // The magnitude the rule multiplies: the one-point value, or the cosine-free
@@ -116,8 +115,8 @@ FarField::FarField(const Scene& scene, const PatchLayout& layout, double row_tol
     PatchData& p = patch_[i];
     // The shapes whose hull is their corners, and flat: a twisted bilinear
     // quad's normal turns across it, which ρ from d/h does not bound
-    // (measured: order 2 off by 160 × the cosine-free bound times ρ⁻⁴), so
-    // it takes the nested check like a curved map.
+    // (measured: up to 416 M ρ^(−2n) with the grazing floor, far_rule_ratios),
+    // so it takes the nested check like a curved map.
     p.polynomial_map = r.hull_size == 4 && r.planar;
     p.center = r.center, p.radius = r.radius, p.area = r.area;
     p.normal = layout.patches[i].normal;
@@ -192,9 +191,9 @@ bool FarField::try_pair(int i, int j, double budget, bool known_all, PairEstimat
   // The smallest n with C S̃ ρ^(−2n) ≤ budget, by repeated multiplication.
   const double rho = delta + std::sqrt(1.0 + delta * delta);
   const double rho2 = rho * rho;
-  // The pair's size: its one-point value (cosines included, which the
-  // bound A_a A_b / (π d²) leaves out — grazing pairs are much smaller).
-  // Scratch for the points of polynomial patches (gathered, not stored per patch).
+  // The pair's size: its one-point value, floored towards grazing
+  // (rule_magnitude). Scratch for the points of polynomial patches
+  // (gathered, not stored per patch).
   thread_local PointSet sa, sb;
   const double one_point = small_kernel_sum(points(i, 1, sa), points(j, 1, sb));
   const double bound = a.area * b.area / (std::numbers::pi * dc * dc);

@@ -21,7 +21,7 @@
 namespace vfs {
 namespace {
 
-std::string box(int n, bool outward, const char* tolerance = "1.0e-6") {
+std::string box(int n, bool outward, const char* tolerance = "1.0e-6", const char* enforce = "none") {
   struct Face { const char *name, *origin, *u, *v; };
   // u × v into the unit cube; swapped for outward.
   const Face faces[] = {{"floor", "[0, 0, 0]", "[1, 0, 0]", "[0, 1, 0]"},
@@ -30,7 +30,7 @@ std::string box(int n, bool outward, const char* tolerance = "1.0e-6") {
                         {"wall_x1", "[1, 0, 0]", "[0, 0, 1]", "[0, 1, 0]"},
                         {"wall_y0", "[0, 0, 0]", "[0, 0, 1]", "[1, 0, 0]"},
                         {"wall_y1", "[0, 1, 0]", "[1, 0, 0]", "[0, 0, 1]"}};
-  std::string s = fmt::format("solver:\n  tolerance: {}\n  enforce: none\nsurfaces:\n", tolerance);
+  std::string s = fmt::format("solver:\n  tolerance: {}\n  enforce: {}\nsurfaces:\n", tolerance, enforce);
   for (const Face& f : faces)
     s += fmt::format("  - name: {}\n    type: rectangle\n    origin: {}\n    u: {}\n    v: {}\n"
                      "    patches: [{}, {}]\n", f.name, f.origin, outward ? f.v : f.u, outward ? f.u : f.v, n, n);
@@ -70,9 +70,15 @@ TEST(FarField, EveryCubePatchFactorWithinTolerance) {
 // one-point value understates a pair by its small cosines, and a rule
 // scaled by it alone left 240 entries of the 12 × 12 cube at 1e-6 (576 of
 // the 8 × 8 at 1e-4, 624 at 1e-8) above their estimates, by up to 2.5 ×.
+// With closure enforced too (far rows may add up to ½ tol, and each
+// estimate carries the change closure made): still every entry, and the
+// largest estimate within the tolerance.
 TEST(FarField, EveryCubePatchEstimateCoversItsError) {
-  for (const auto& [n, tolerance] : {std::pair{8, "1.0e-4"}, {12, "1.0e-6"}, {8, "1.0e-8"}}) {
-    const Scene scene = parse_scene(box(n, false, tolerance), "cube.yaml");
+  struct Run { int n; const char *tolerance, *enforce; };
+  for (const Run& run : {Run{8, "1.0e-4", "none"}, Run{12, "1.0e-6", "none"}, Run{8, "1.0e-8", "none"},
+                         Run{12, "1.0e-4", "closure"}, Run{12, "1.0e-6", "closure"}}) {
+    const auto [n, tolerance, enforce] = run;
+    const Scene scene = parse_scene(box(n, false, tolerance, enforce), "cube.yaml");
     ComputeOptions opt;
     opt.solver = scene.solver;
     const ViewFactorResult r = compute_view_factors(scene, opt);
@@ -87,7 +93,9 @@ TEST(FarField, EveryCubePatchEstimateCoversItsError) {
         over += err > r.error_estimates(i, j);
         worst_ratio = std::max(worst_ratio, err / r.error_estimates(i, j));
       }
-    EXPECT_EQ(over, 0) << n << " x " << n << " at " << tolerance << ": worst error / estimate " << worst_ratio;
+    EXPECT_EQ(over, 0) << n << " x " << n << " at " << tolerance << ", enforce " << enforce
+                       << ": worst error / estimate " << worst_ratio;
+    EXPECT_LE(r.max_error_estimate, std::stod(tolerance)) << n << " x " << n << ", enforce " << enforce;
   }
 }
 
