@@ -181,9 +181,10 @@ Quad::Quad(const std::array<Vec3, 4>& p)
 ParamBox Quad::domain() const { return {0, 1, 0, 1}; }
 
 SurfacePoint Quad::eval(double s, double t) const {
-  const Vec3 a = p_[1] - p_[0], c = p_[3] - p_[0], b = p_[0] - p_[1] + p_[2] - p_[3];
+  // The point by corner weights (exact at the corners); x_s = b + t d,
+  // x_t = c + s d from the map's coefficients.
   const double w0 = (1 - s) * (1 - t), w1 = s * (1 - t), w2 = s * t, w3 = (1 - s) * t;
-  return {w0 * p_[0] + w1 * p_[1] + w2 * p_[2] + w3 * p_[3], a + t * b, c + s * b};
+  return {w0 * p_[0] + w1 * p_[1] + w2 * p_[2] + w3 * p_[3], map_.b + t * map_.d, map_.c + s * map_.d};
 }
 
 double Quad::area() const { return area_; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 #include "solver/ball_clearance.h"
@@ -377,19 +378,40 @@ void split_towards_edges(const Region& cell, const ParamBox& whole, Region& c1, 
   c2 = make_region(*cell.shape, cell.sign, y);
 }
 
+// A parameter line of a cell: u = t, or v = t.
+struct ParamLine {
+  bool u;
+  double t;
+};
+
+// Splits `r` at the first of `lines` strictly inside its box, by more than
+// `margin` times the box's extent across it; false when none is.
+bool split_at_first(const Region& r, std::initializer_list<ParamLine> lines, double margin, Region& c1,
+                    Region& c2) {
+  ParamBox x = r.box, y = r.box;
+  const auto inside = [margin](double t, double lo, double hi) {
+    return t > lo + margin * (hi - lo) && t < hi - margin * (hi - lo);
+  };
+  for (const ParamLine& l : lines) {
+    if (l.u && inside(l.t, x.u0, x.u1)) {
+      x.u1 = y.u0 = l.t;
+    } else if (!l.u && inside(l.t, x.v0, x.v1)) {
+      x.v1 = y.v0 = l.t;
+    } else {
+      continue;
+    }
+    c1 = make_region(*r.shape, r.sign, x);
+    c2 = make_region(*r.shape, r.sign, y);
+    return true;
+  }
+  return false;
+}
+
 // Splits `r` at the first of `lines`' u or v edges strictly inside its box;
 // false when none is.
 bool split_at_lines(const Region& r, const ParamBox& lines, Region& c1, Region& c2) {
-  ParamBox x = r.box, y = r.box;
-  const auto inside = [](double t, double lo, double hi) { return t > lo && t < hi; };
-  if (inside(lines.u0, x.u0, x.u1)) x.u1 = y.u0 = lines.u0;
-  else if (inside(lines.u1, x.u0, x.u1)) x.u1 = y.u0 = lines.u1;
-  else if (inside(lines.v0, x.v0, x.v1)) x.v1 = y.v0 = lines.v0;
-  else if (inside(lines.v1, x.v0, x.v1)) x.v1 = y.v0 = lines.v1;
-  else return false;
-  c1 = make_region(*r.shape, r.sign, x);
-  c2 = make_region(*r.shape, r.sign, y);
-  return true;
+  return split_at_first(r, {{true, lines.u0}, {true, lines.u1}, {false, lines.v0}, {false, lines.v1}}, 0.0, c1,
+                        c2);
 }
 
 // Whether `r` comes so close to `other` that its cells should be graded
@@ -452,17 +474,7 @@ int corner_at(const Region& r, const Vec3& point, double tol) {
 // Splits `r` at the parameter line u = u_at (or, if that is not strictly
 // inside, v = v_at): a contact point there becomes a corner of both halves.
 bool split_at_parameters(const Region& r, double u_at, double v_at, Region& c1, Region& c2) {
-  const ParamBox& b = r.box;
-  const auto inside = [](double t, double lo, double hi) {
-    return t > lo + 1e-9 * (hi - lo) && t < hi - 1e-9 * (hi - lo);
-  };
-  ParamBox x = b, y = b;
-  if (inside(u_at, b.u0, b.u1)) x.u1 = y.u0 = u_at;
-  else if (inside(v_at, b.v0, b.v1)) x.v1 = y.v0 = v_at;
-  else return false;
-  c1 = make_region(*r.shape, r.sign, x);
-  c2 = make_region(*r.shape, r.sign, y);
-  return true;
+  return split_at_first(r, {{true, u_at}, {false, v_at}}, 1e-9, c1, c2);
 }
 
 struct Recursion {
