@@ -146,7 +146,12 @@ Occluders::Occluders(const Scene& scene) {
     const Surface& surf = scene.surfaces[s];
     const bool convex_solid = surf.type == "sphere" || surf.type == "cylinder" || surf.type == "cone";
     can_shadow_own_pairs_.push_back(surface_sees_itself(surf));
-    chords_never_cross_.push_back(convex_solid && surf.pieces.size() == 1);
+    // A bilinear quad is an affine image of w = s t: a chord's point at λ
+    // is off the surface over its own (s, t) by λ (1 − λ) Δs Δt along the
+    // twist, so no chord between two of its points crosses it (one along a
+    // ruling lies in it and hides nothing).
+    const bool bilinear = surf.pieces.size() == 1 && surf.pieces[0]->bilinear_map() != nullptr;
+    chords_never_cross_.push_back((convex_solid || bilinear) && surf.pieces.size() == 1);
     for (size_t p = 0; p < surf.pieces.size(); ++p) {
       Occluder o;
       o.shape = surf.pieces[p].get();

@@ -170,6 +170,27 @@ TEST_P(BilinearSelfView, PatchesApartOnAThreeByThreeGrid) {
   }
 }
 
+// With another surface in the scene obstruction is on (`auto`), but a
+// bilinear quad never blocks its own chords (an affine image of w = s t: a
+// chord is off it by λ (1 − λ) Δs Δt): its self-view casts no ray at
+// itself and stays certified. Before, this scene took 26 s, one self-view
+// pair flagged hard (two twisted quads 57 apart: 3.7e8 shadow rays).
+TEST(BilinearSelfView, NoRayAtItselfBesideAnotherSurface) {
+  QuadCase moved = kSaddle;
+  for (auto& corner : moved.corners) corner[2] -= 20.0;  // below, facing up at the twisted one
+  std::string second = scene_of(moved, 1).substr(std::string("surfaces:\n").size());
+  second.replace(second.find("name: q"), 7, "name: far");
+  const double tol = 1e-6;
+  const ViewFactorResult r = solve(scene_of(kTwisted, 1) + second, tol);
+  ASSERT_EQ(r.view_factors.rows(), 2);
+  EXPECT_EQ(r.pairs_hard, 0);
+  const GridReference twisted = grid_reference(kTwisted, 1), saddle = grid_reference(kSaddle, 1);
+  EXPECT_NEAR(r.view_factors(0, 0), double(twisted.S[0][0] / twisted.area[0]), tol);
+  EXPECT_NEAR(r.view_factors(1, 1), double(saddle.S[0][0] / saddle.area[0]), tol);
+  EXPECT_GE(r.error_estimates(0, 0), std::abs(r.view_factors(0, 0) - double(twisted.S[0][0] / twisted.area[0])));
+  EXPECT_GE(r.error_estimates(1, 1), std::abs(r.view_factors(1, 1) - double(saddle.S[0][0] / saddle.area[0])));
+}
+
 INSTANTIATE_TEST_SUITE_P(Quads, BilinearSelfView, ::testing::Values(&kSaddle, &kTwisted),
                          [](const auto& info) { return info.param == &kSaddle ? "saddle" : "twisted"; });
 
