@@ -60,10 +60,8 @@ struct Normal {
   Vec3 at(double s, double t) const { return n0 + s * ns + t * nt; }
 };
 
-Normal normal_of(const std::array<Vec3, 4>& p) {
-  const Vec3 a = p[1] - p[0], c = p[3] - p[0], b = p[0] - p[1] + p[2] - p[3];
-  return {a.cross(c), a.cross(b), b.cross(c)};
-}
+// x_s × x_t = (b + t d) × (c + s d) for x = a + b s + c t + d s t.
+Normal normal_of(const BilinearMap& m) { return {m.b.cross(m.c), m.b.cross(m.d), m.d.cross(m.c)}; }
 
 // min over [0,1]² of |n0 + s A + t B|²: a convex quadratic, so the minimum is
 // the unconstrained one if inside, else on an edge (a 1-D clamped minimum).
@@ -158,7 +156,7 @@ Quad::Quad(const std::array<Vec3, 4>& p)
   // collinear vertices) or folds over (a non-convex planar quad): no
   // consistent front side. The normal is affine, so its smallest length over
   // the square is found exactly.
-  const Normal n = normal_of(p);
+  const Normal n = normal_of(map_);
   double nmax = 0;
   for (double s : {0.0, 1.0})
     for (double t : {0.0, 1.0}) nmax = std::max(nmax, n.at(s, t).norm());
@@ -200,7 +198,7 @@ Bounds Quad::bounds(const ParamBox& box) const {
 }
 
 NormalCone Quad::normal_cone(const ParamBox& box) const {
-  const Normal n = normal_of(p_);
+  const Normal n = normal_of(map_);
   if (planar_) return {(0.5 * (p_[2] - p_[0]).cross(p_[3] - p_[1])).normalized(), 0.0};
   // n is affine, so over the box every n is a convex combination of the four
   // corner normals. A circular cone of half-angle < 90° is convex: containing

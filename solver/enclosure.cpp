@@ -515,8 +515,9 @@ Residuals residuals(const PackedViewFactors& F, const std::vector<double>& area,
     // expression, first if tied).
     const auto* row = s + packed_base(n, at);
     int64_t col = at + 1;
+    double largest = error(at, col, double(row[col]));
     for (int64_t j = at + 2; j < n; ++j)
-      if (error(at, j, double(row[j])) > error(at, col, double(row[col]))) col = j;
+      if (const double e = error(at, j, double(row[j])); e > largest) largest = e, col = j;
     note_reciprocity(r, area, at, col, F.from_exchange(at, col, double(row[col])),
                      F.from_exchange(col, at, double(row[col])));
   });

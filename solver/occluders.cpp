@@ -150,8 +150,8 @@ Occluders::Occluders(const Scene& scene) {
     // is off the surface over its own (s, t) by λ (1 − λ) Δs Δt along the
     // twist, so no chord between two of its points crosses it (one along a
     // ruling lies in it and hides nothing).
-    const bool bilinear = surf.pieces.size() == 1 && surf.pieces[0]->bilinear_map() != nullptr;
-    chords_never_cross_.push_back((convex_solid || bilinear) && surf.pieces.size() == 1);
+    chords_never_cross_.push_back(surf.pieces.size() == 1 &&
+                                  (convex_solid || surf.pieces[0]->bilinear_map() != nullptr));
     for (size_t p = 0; p < surf.pieces.size(); ++p) {
       Occluder o;
       o.shape = surf.pieces[p].get();
