@@ -88,6 +88,7 @@ if(VFSOLVE_BUILD_BENCH)
   target_link_libraries(vfsolve_bench PRIVATE vfsolve_core)
   # The far-field rule's constant against measured Gauss errors (docs/accuracy.md).
   add_executable(far_rule_ratios EXCLUDE_FROM_ALL bench/far_rule_ratios.cpp)
+  target_include_directories(far_rule_ratios PRIVATE ${CMAKE_SOURCE_DIR})
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(kernel_bench EXCLUDE_FROM_ALL bench/kernel_bench.cpp)

@@ -9,7 +9,8 @@
 //   cube:   squares of a grid on two faces of a cube (perpendicular and
 //           parallel), the grazing pairs along a shared edge included.
 // The reference is a Gauss product of order 12 on each quad, in long
-// double. Independent of the solver (its own quads, points and kernel).
+// double (tests/quad_pair_reference.h, as the far-field tests use it).
+// Independent of the solver.
 //   far_rule_ratios [k]        k: the grazing floor's weight, default 0.3
 #include <algorithm>
 #include <array>
@@ -19,8 +20,11 @@
 #include <random>
 #include <vector>
 
+#include "tests/quad_pair_reference.h"
+
 namespace {
 
+using namespace vfs;
 using V = std::array<double, 3>;
 V operator+(V a, V b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 V operator-(V a, V b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -30,48 +34,16 @@ V cross(V a, V b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2]
 double norm(V a) { return std::sqrt(dot(a, a)); }
 
 struct Quad { V o, u, v, w; };  // x(s, t) = o + s u + t v + s t w, s, t in [0, 1]
-struct Point { V x, n; };       // n: the weighted normal x_s × x_t
-
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {  // on [0, 1]
-  x.resize(n), w.resize(n);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(M_PI * (i + 0.75) / (n + 0.5)), z1, dp;
-    do {
-      double p1 = 1, p2 = 0;
-      for (int j = 0; j < n; ++j) {
-        const double p3 = p2;
-        p2 = p1, p1 = ((2 * j + 1) * z * p2 - j * p3) / (j + 1);
-      }
-      dp = n * (z * p1 - p2) / (z * z - 1), z1 = z, z = z1 - p1 / dp;
-    } while (std::fabs(z - z1) > 1e-15);
-    x[i] = 0.5 * (1 - z), w[i] = 1.0 / ((1 - z * z) * dp * dp);
-  }
+// The corners of q for the reference (tests/quad_pair_reference.h).
+reference::QuadCorners corners_of(const Quad& q) {
+  return {q.o, q.o + q.u, q.o + q.u + q.v + q.w, q.o + q.v};
 }
 
-std::vector<Point> points(const Quad& q, int n) {
-  std::vector<double> x, w;
-  gauss_legendre(n, x, w);
-  std::vector<Point> out;
-  for (int b = 0; b < n; ++b)
-    for (int a = 0; a < n; ++a) {
-      const double s = x[a], t = x[b];
-      out.push_back({q.o + s * q.u + t * q.v + (s * t) * q.w, (w[a] * w[b]) * cross(q.u + t * q.w, q.v + s * q.w)});
-    }
-  return out;
-}
-
-// A F between the point sets; false if some pair does not face (not a far pair).
-bool exchange(const std::vector<Point>& a, const std::vector<Point>& b, double& out) {
-  long double s = 0;
-  for (const Point& p : a)
-    for (const Point& q : b) {
-      const V r = q.x - p.x;
-      const double r2 = dot(r, r), ci = dot(p.n, r), cj = -dot(q.n, r);
-      if (!(ci > 0 && cj > 0)) return false;
-      s += (long double)(ci * cj / (r2 * r2));
-    }
-  out = double(s / M_PI);
-  return true;
+// A F at Gauss order n on each quad; false if some pair does not face.
+bool exchange(const Quad& a, const Quad& b, int n, double& out) {
+  const reference::LD s = reference::quad_pair_exchange(corners_of(a), corners_of(b), n);
+  out = double(s);
+  return s >= 0;
 }
 
 struct Worst { double one[4] = {}, floored[4] = {}; long pairs = 0; };
@@ -94,7 +66,7 @@ void measure(const Quad& A, const Quad& B, double k, Worst& worst) {
   const double delta = 2 * gap / std::max(longest(A), longest(B));
   if (delta < 6) return;
   double ref, one;
-  if (!exchange(points(A, 12), points(B, 12), ref) || !exchange(points(A, 1), points(B, 1), one)) return;
+  if (!exchange(A, B, 12, ref) || !exchange(A, B, 1, one)) return;
   const double rho = delta + std::sqrt(1 + delta * delta), rho2 = rho * rho;
   const V line = (1 / dc) * (cb - ca);
   const V na = cross(A.u + 0.5 * A.w, A.v + 0.5 * A.w), nb = cross(B.u + 0.5 * B.w, B.v + 0.5 * B.w);
@@ -108,7 +80,7 @@ void measure(const Quad& A, const Quad& B, double k, Worst& worst) {
     const double scale = std::pow(rho2, -n);
     if (scale < 1e-12) continue;  // below the reference's round-off
     double q;
-    exchange(points(A, n), points(B, n), q);
+    exchange(A, B, n, q);
     const double e = std::fabs(q - ref);
     worst.one[n - 1] = std::max(worst.one[n - 1], e / (one * scale));
     worst.floored[n - 1] = std::max(worst.floored[n - 1], e / (floored * scale));

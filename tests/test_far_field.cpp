@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "bench/closed_forms.h"
-#include "tests/hard_pair_references.h"
+#include "tests/quad_pair_reference.h"
 #include "io/scene.h"
 #include "solver/compute.h"
 #include "solver/far_kernel.h"
@@ -99,53 +99,11 @@ TEST(FarField, EveryCubePatchEstimateCoversItsError) {
   }
 }
 
-// A facing pair of flat parallelograms (or twisted quads) far apart in a
-// random orientation: the solver's one entry against a long-double
-// Gauss–Legendre product of order 16 on each (converged to round-off at
-// δ ≥ 6), written here from the corners; −1 when some point pair does not
-// face (then the integrand is not smooth, and the pair not a far one).
+// A pair of quads as corners (P3: one corner).
 struct RandomPair {
-  std::array<std::array<double, 3>, 4> a, b;  // corners in order, front by the right-hand rule
+  reference::QuadCorners a, b;
 };
 using P3 = std::array<double, 3>;
-reference::LD reference_exchange(const RandomPair& p) {
-  std::vector<reference::LD> x, w;
-  reference::gauss_legendre(16, x, w);
-  using LD = reference::LD;
-  struct Pt { LD x[3], n[3]; };
-  auto points = [&](const std::array<P3, 4>& q) {
-    std::vector<Pt> out;
-    for (size_t i = 0; i < x.size(); ++i)
-      for (size_t j = 0; j < x.size(); ++j) {
-        const LD s = x[i], t = x[j];
-        Pt p;
-        LD xs[3], xt[3];
-        for (int k = 0; k < 3; ++k) {
-          p.x[k] = (1 - s) * (1 - t) * q[0][k] + s * (1 - t) * q[1][k] + s * t * q[2][k] + (1 - s) * t * q[3][k];
-          xs[k] = (1 - t) * (q[1][k] - q[0][k]) + t * (q[2][k] - q[3][k]);
-          xt[k] = (1 - s) * (q[3][k] - q[0][k]) + s * (q[2][k] - q[1][k]);
-        }
-        const LD wt = w[i] * w[j];
-        p.n[0] = wt * (xs[1] * xt[2] - xs[2] * xt[1]);
-        p.n[1] = wt * (xs[2] * xt[0] - xs[0] * xt[2]);
-        p.n[2] = wt * (xs[0] * xt[1] - xs[1] * xt[0]);
-        out.push_back(p);
-      }
-    return out;
-  };
-  const std::vector<Pt> pa = points(p.a), pb = points(p.b);
-  LD sum = 0;
-  for (const Pt& u : pa)
-    for (const Pt& v : pb) {
-      const LD r[3] = {v.x[0] - u.x[0], v.x[1] - u.x[1], v.x[2] - u.x[2]};
-      const LD r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-      const LD ci = u.n[0] * r[0] + u.n[1] * r[1] + u.n[2] * r[2];
-      const LD cj = -(v.n[0] * r[0] + v.n[1] * r[1] + v.n[2] * r[2]);
-      if (!(ci > 0 && cj > 0)) return LD(-1);  // not wholly facing: no far pair, no smooth reference
-      sum += ci * cj / (r2 * r2);
-    }
-  return sum / std::numbers::pi_v<LD>;
-}
 
 // Random wholly facing pairs far apart (centres 6 to 60 sides apart, any
 // orientation down to cosines of 0.05, skewed and unequal parallelograms,
@@ -189,7 +147,7 @@ TEST(FarField, RandomFacingPairsAreWithinTheirEstimates) {
       return q;
     };
     RandomPair p{quad(Vec3::Zero(), na, 1.0), quad(D * dir, nb, trial % 3 == 0 ? 0.3 + 2 * (0.5 + 0.5 * U(rng)) : 1.0)};
-    const reference::LD ref = reference_exchange(p);
+    const reference::LD ref = reference::quad_pair_exchange(p.a, p.b, 16);
     if (!(ref > 0)) continue;  // partly back-facing: not what this test is about
     auto yaml = [](const char* name, const std::array<P3, 4>& q) {
       return fmt::format("  - {{name: {}, type: quad, vertices: [[{:.17g}, {:.17g}, {:.17g}], [{:.17g}, {:.17g}, {:.17g}], "
