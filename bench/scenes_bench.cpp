@@ -54,6 +54,7 @@ double peak_mib() {
 
 // Peak resident memory when compute_view_factors returned (before the write).
 double compute_peak_mib = 0;
+double write_cpu = 0;  // CPU seconds of the last timed write
 vfs::ComputeReport last_report;  // of the last timed() run: its phase times
 
 std::string cube_scene(int n, double tol) {
@@ -85,7 +86,8 @@ void print_common(const std::string& scene, const ViewFactorResult& r, double wa
              double(r.kernel_evaluations), threads);
   fmt::print("  settings: tol {:g}, enforce {}, storage {}\n", r.tolerance, r.enforce,
              r.sparse ? "sparse" : "dense");
-  fmt::print("  compute wall {:.3f} s, cpu {:.3f} s; HDF5 write {:.3f} s\n", wall, cpu, write_s);
+  fmt::print("  compute wall {:.3f} s, cpu {:.3f} s; HDF5 write {:.3f} s (cpu {:.3f} s)\n", wall, cpu, write_s,
+             write_cpu);
   fmt::print("  of the compute: assembly {:.3f} s, estimates + enclosure rules + residuals {:.3f} s\n",
              last_report.assembly_seconds, last_report.finish_seconds);
   const double dense_mib = 8.0 * double(n) * double(n) / (1024.0 * 1024.0);
@@ -113,9 +115,11 @@ ViewFactorResult timed(const vfs::Scene& scene, int threads, const vfs::SolverSe
   wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cpu = cpu_seconds() - c0;
   compute_peak_mib = peak_mib();
+  const double wc0 = cpu_seconds();
   const auto w0 = std::chrono::steady_clock::now();
   vfs::write_result("/tmp/vfsolve_bench.h5", r);
   write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  write_cpu = cpu_seconds() - wc0;
   std::remove("/tmp/vfsolve_bench.h5");
   return r;
 }

@@ -136,10 +136,12 @@ class RawWriter {
 
 }  // namespace
 
-float as_hdf5_float(double x) {
+float float_at_or_above(double x) {
+  if (std::isnan(x)) return float(x);
   if (x > double(FLT_MAX)) return HUGE_VALF;
-  if (x < -double(FLT_MAX)) return -HUGE_VALF;
-  return float(x);
+  if (x < -double(FLT_MAX)) return -FLT_MAX;
+  const float f = float(x);  // the nearest
+  return double(f) < x ? std::nextafter(f, HUGE_VALF) : f;
 }
 
 namespace {
@@ -160,7 +162,7 @@ RawBytes bytes_of_rows(uint64_t cols, const RowBlockFill& fill) {
     const double* from = rows.data() + (first / sizeof(T) - i0 * cols);
     T* o = reinterpret_cast<T*>(out);
     for (size_t k = 0; k < n / sizeof(T); ++k) {
-      if constexpr (std::is_same_v<T, float>) o[k] = as_hdf5_float(from[k]);
+      if constexpr (std::is_same_v<T, float>) o[k] = float_at_or_above(from[k]);
       else o[k] = from[k];
     }
   };

@@ -34,13 +34,15 @@ using RowBlockFill = std::function<void(int64_t i0, int64_t i1, double* out)>;
 // The bytes of a float64 or float32 dataset with `cols` columns whose rows
 // come as doubles from `fill` (kept by reference: it must outlive the
 // result), asked for once per block of bytes (the rows it touches). Blocks
-// may start and end inside rows. float32 converts as HDF5 does.
+// may start and end inside rows. float32 (the error estimates of large
+// runs) rounds up, by float_at_or_above.
 RawBytes float64_bytes_of_rows(uint64_t cols, const RowBlockFill& fill);
 RawBytes float32_bytes_of_rows(uint64_t cols, const RowBlockFill& fill);
 
-// double -> float32 as HDF5's conversion does it: out-of-range values
-// become infinities (a plain cast rounds some of them to FLT_MAX).
-float as_hdf5_float(double x);
+// The smallest float32 at or above x (beyond FLT_MAX: +∞; NaN stays NaN):
+// an error estimate stored in single precision is never below the computed
+// one (HDF5's conversion, and a cast, round to nearest).
+float float_at_or_above(double x);
 
 // Alignment of the datasets' file offsets for O_DIRECT (H5Pset_alignment).
 constexpr uint64_t kRawAlignment = 4096;

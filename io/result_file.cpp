@@ -325,6 +325,7 @@ class Writer {
 
   // A dense [rows, cols] dataset of `file_type` filled from `src` in blocks of
   // rows (one chunk high), so only one block is ever held in memory.
+  // float32 (the estimates of large runs) rounds up, as the raw path does.
   Handle rows_dataset(hid_t loc, const char* name, const std::string& full, hid_t file_type,
                       const RowSource& src, bool compress) const {
     const std::string what = "cannot write dataset '" + full + "'";
@@ -342,6 +343,7 @@ class Writer {
                                 H5P_DEFAULT),
                      H5Dclose, what);
     std::vector<double> buf;
+    std::vector<float> single;
     for (hsize_t r0 = 0; r0 < dims[0]; r0 += block) {
       const hsize_t rows = std::min(block, dims[0] - r0);
       buf.resize(rows * dims[1]);
@@ -349,8 +351,15 @@ class Writer {
       const hsize_t start[2] = {r0, 0}, count[2] = {rows, dims[1]};
       Handle mem = make(H5Screate_simple(2, count, nullptr), H5Sclose, what);
       check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), what);
-      check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, mem.get(), space.get(), H5P_DEFAULT, buf.data()),
-            what);
+      if (H5Tequal(file_type, H5T_IEEE_F32LE) > 0) {  // estimates: rounded up, not to nearest
+        single.resize(buf.size());
+        std::transform(buf.begin(), buf.end(), single.begin(), float_at_or_above);
+        check(H5Dwrite(ds.get(), H5T_NATIVE_FLOAT, mem.get(), space.get(), H5P_DEFAULT, single.data()),
+              what);
+      } else {
+        check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, mem.get(), space.get(), H5P_DEFAULT, buf.data()),
+              what);
+      }
     }
     return ds;
   }

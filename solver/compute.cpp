@@ -370,7 +370,7 @@ ViewFactorResult finish(const Scene& scene, const PatchLayout& layout,
     if (s.order == 0) r.error_estimates_sparse = store.error_view_factors(area, widen);
     r.view_factors_sparse = store.take_view_factors();
   } else {
-    if (s.order == 0) r.error_rows = store.error_view_factors(area, F, widen);
+    if (s.order == 0) r.error_rows = store.error_view_factors(F, widen);
     // Small results carry F and the estimates as matrices too (callers index
     // them); large ones only packed and row by row: no N × N matrix.
     const int64_t bytes = int64_t(n) * n * 8;

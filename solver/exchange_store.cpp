@@ -73,18 +73,26 @@ ErrorRows DenseExchangeOf<T>::error_rows(const std::vector<double>& area) const 
 }
 
 template <class T>
-RowSource DenseExchangeOf<T>::error_view_factors(const std::vector<double>& area, const PackedViewFactors& F,
-                                                 double widen) const {
+RowSource DenseExchangeOf<T>::error_view_factors(const PackedViewFactors& F, double widen) const {
   RowSource src;
   src.rows = src.cols = n_;
   const int64_t n = n_;
-  src.fill = [err = err_, area, n, F, widen](int64_t i0, int64_t i1, double* out) {
+  // Per entry (estimate of S_ij + widen · S_ij d_i d_j + its underflow) / A_i,
+  // as multiplications by 1 / A_i (the writer forms N² of them).
+  src.fill = [err = err_, n, F, widen](int64_t i0, int64_t i1, double* out) {
+    const EstimateCode* e = err.get();
+    const std::vector<double>& d = F.scaling();
+    if (widen == 0) {
+      expand_packed_rows(n, i0, i1, out, e, [&](int64_t i, int64_t, int64_t k) {
+        return decode_estimate(e[k]) * F.inverse_area(i);
+      });
+      return;
+    }
     F.with_upper([&](const auto* s) {
-      expand_packed_rows(n, i0, i1, out, err.get(), [&](int64_t i, int64_t j, int64_t k) {
-        const double e = decode_estimate(err[k]) / area[i];
-        if (widen == 0) return e;
+      expand_packed_rows(n, i0, i1, out, e, [&](int64_t i, int64_t j, int64_t k) {
         const double v = double(s[k]);
-        return e + widen * F.from_exchange(i, j, v) + (v != 0 ? kStoredUnderflow / area[i] : 0.0);
+        const double moved = widen * v * (d[size_t(i)] * d[size_t(j)]) + (v != 0 ? kStoredUnderflow : 0.0);
+        return (decode_estimate(e[k]) + moved) * F.inverse_area(i);
       });
     });
   };

@@ -60,12 +60,12 @@ class DenseExchangeOf {
   // the sums are the same for any thread count.
   ErrorRows error_rows(const std::vector<double>& area) const;
   void add_error(int64_t i, int64_t j, double e);  // i <= j
-  // The estimates of F_ij = S_ij / A_i, for the result (row by row).
-  // `F` and `widen`: closure scaled F to F by at most `widen` × F_ij (from
-  // the estimated raw value), which each estimate then includes (finish()
-  // adds the storage rounding to `widen`: it too is relative to F_ij).
-  RowSource error_view_factors(const std::vector<double>& area, const PackedViewFactors& F,
-                               double widen) const;
+  // The estimates of F_ij = S_ij / A_i, for the result (row by row; the
+  // areas are F's). `F` and `widen`: closure scaled F to F by at most
+  // `widen` × F_ij (from the estimated raw value), which each estimate then
+  // includes (finish() adds the storage rounding to `widen`: it too is
+  // relative to F_ij).
+  RowSource error_view_factors(const PackedViewFactors& F, double widen) const;
   // No-op: dense zeros stay in place.
   void drop_zeros() {}
 

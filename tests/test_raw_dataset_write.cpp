@@ -10,6 +10,7 @@
 #include <functional>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -72,8 +73,8 @@ TEST_F(RawDatasetWrite, AFailingSourceIsReportedByName) {
   }
 }
 
-// Blocks that start and end inside rows (as 8 MiB blocks do on large
-// estimates) get exactly the float32 values of those entries.
+// Blocks that start and end inside rows (as 4 MiB blocks do on large
+// estimates) get every entry once, as the float32 at or above it.
 TEST(RawFloat32Rows, BlocksSplitInsideRowsGetEveryEntryOnce) {
   constexpr uint64_t rows = 7, cols = 13;
   auto value = [](int64_t i, uint64_t j) { return 1e-9 * double(i) + 1.000001e-13 * double(j); };
@@ -87,7 +88,12 @@ TEST(RawFloat32Rows, BlocksSplitInsideRowsGetEveryEntryOnce) {
     bytes(first, std::min<uint64_t>(step, rows * cols * sizeof(float) - first),
           reinterpret_cast<char*>(whole.data()) + first);
   for (uint64_t i = 0; i < rows; ++i)
-    for (uint64_t j = 0; j < cols; ++j) ASSERT_EQ(whole[i * cols + j], float(value(int64_t(i), j)));
+    for (uint64_t j = 0; j < cols; ++j) {
+      const double v = value(int64_t(i), j);
+      const float f = whole[i * cols + j];
+      ASSERT_GE(double(f), v) << i << ", " << j;
+      ASSERT_LT(double(std::nextafter(f, -HUGE_VALF)), v) << i << ", " << j;  // the smallest such
+    }
 }
 
 // The same for float64 rows: the bytes are the doubles themselves.
@@ -110,12 +116,18 @@ TEST(RawFloat64Rows, BlocksSplitInsideRowsGetEveryEntryOnce) {
     for (uint64_t j = 0; j < cols; ++j) ASSERT_EQ(whole[i * cols + j], value(int64_t(i), j));
 }
 
-TEST(RawFloat32Rows, OutOfRangeBecomesInfinityAsInHdf5) {
-  EXPECT_EQ(vfs::as_hdf5_float(1e300), HUGE_VALF);
-  EXPECT_EQ(vfs::as_hdf5_float(-1e300), -HUGE_VALF);
-  EXPECT_EQ(vfs::as_hdf5_float(double(FLT_MAX) * (1 + 1e-12)), HUGE_VALF);  // a cast gives FLT_MAX
-  EXPECT_EQ(vfs::as_hdf5_float(0.1), 0.1f);
-  EXPECT_EQ(vfs::as_hdf5_float(1e-320), 0.0f);
+// An estimate is an upper bound: stored in float32 it rounds up, never
+// to nearest (0.1 and 1 + 2⁻³⁰ would go down), beyond FLT_MAX to +∞.
+TEST(RawFloat32Rows, EstimatesRoundUp) {
+  EXPECT_EQ(vfs::float_at_or_above(1e300), HUGE_VALF);
+  EXPECT_EQ(vfs::float_at_or_above(double(FLT_MAX) * (1 + 1e-12)), HUGE_VALF);  // a cast gives FLT_MAX
+  EXPECT_EQ(vfs::float_at_or_above(-1e300), -FLT_MAX);
+  EXPECT_EQ(vfs::float_at_or_above(0.1), 0.1f);  // 0.1f is above 0.1
+  EXPECT_EQ(vfs::float_at_or_above(1 + 0x1p-30), 1.0f + 0x1p-23f);
+  EXPECT_EQ(vfs::float_at_or_above(1.0), 1.0f);
+  EXPECT_EQ(vfs::float_at_or_above(0.0), 0.0f);
+  EXPECT_EQ(vfs::float_at_or_above(1e-320), std::numeric_limits<float>::denorm_min());
+  EXPECT_TRUE(std::isnan(vfs::float_at_or_above(NAN)));
 }
 
 TEST_F(RawDatasetWrite, AMissingFileIsAnError) {

@@ -697,6 +697,39 @@ with h5py.File(sys.argv[1], "w") as f:
 // ---------------------------------------------------------------------------
 // The layout checker script agrees with what write_result writes.
 
+// Large runs hand the writer their estimates row by row (error_rows),
+// stored in float32, each rounded up: read back, every one is the smallest
+// float at or above the estimate, in each layout (contiguous N = 20, raw
+// N = 150, chunked and compressed N = 320).
+TEST_F(ResultFile, EstimateRowsAreFloat32RoundedUpInEveryLayout) {
+  for (const std::vector<int64_t> counts : {std::vector<int64_t>{12, 8}, {90, 60}, {150, 170}}) {
+    auto r = make_result(counts);
+    const RowMatrix estimates = r.error_estimates;
+    r.error_estimates = RowMatrix();
+    r.error_rows.rows = r.error_rows.cols = estimates.rows();
+    r.error_rows.fill = [&estimates](int64_t i0, int64_t i1, double* out) {
+      std::copy(estimates.data() + i0 * estimates.cols(), estimates.data() + i1 * estimates.cols(), out);
+    };
+    const int64_t n = estimates.rows();
+    const std::string p = path("rows" + std::to_string(n) + ".h5");
+    write_result(p, r);
+    const ViewFactorResult back = read_result(p);
+    ASSERT_EQ(back.error_estimates.rows(), n);
+    int rounded = 0;  // entries that float32 cannot hold: nearest would go down for about half
+    for (int64_t i = 0; i < n; ++i)
+      for (int64_t j = 0; j < n; ++j) {
+        const double e = estimates(i, j);
+        const float got = float(back.error_estimates(i, j));
+        ASSERT_EQ(double(got), back.error_estimates(i, j));
+        ASSERT_GE(double(got), e) << n << ": " << i << ", " << j;
+        ASSERT_LT(double(std::nextafter(got, -HUGE_VALF)), e) << n << ": " << i << ", " << j;
+        rounded += double(got) != e;
+      }
+    EXPECT_GT(rounded, n * n / 2) << n;
+    EXPECT_TRUE(back.view_factors == r.view_factors) << n;
+  }
+}
+
 std::string checker() { return source_dir() + "/scripts/check_h5_layout.py"; }
 
 TEST_F(ResultFile, PythonLayoutCheckAcceptsWrittenFile) {
