@@ -91,7 +91,10 @@ int rule_order(const Region& a, const Region& b, double gap, double budget) {
 }
 
 double smooth_pair(const Region& a, const Region& b, int order, int64_t& evals) {
-  PointSet pa, pb;
+  // Per-thread scratch (a leaf: nothing below uses it): the hottest adaptive
+  // path allocates nothing once grown.
+  thread_local PointSet pa, pb;
+  pa.clear(), pb.clear();
   sample_box(*a.shape, a.sign, a.box, order, order, pa);
   sample_box(*b.shape, b.sign, b.box, order, order, pb);
   evals += int64_t(pa.size()) * pb.size();

@@ -9,6 +9,11 @@ void PointSet::clear() {
   nx.clear(), ny.clear(), nz.clear();
 }
 
+void PointSet::reserve(size_t n) {
+  x.reserve(n), y.reserve(n), z.reserve(n);
+  nx.reserve(n), ny.reserve(n), nz.reserve(n);
+}
+
 void PointSet::push(const Vec3& p, const Vec3& n) {
   x.push_back(p.x()), y.push_back(p.y()), z.push_back(p.z());
   nx.push_back(n.x()), ny.push_back(n.y()), nz.push_back(n.z());
@@ -19,6 +24,7 @@ void sample_box(const Shape& shape, double sign, const ParamBox& box, int nu, in
   const GaussRule& ru = gauss_legendre(nu);
   const GaussRule& rv = gauss_legendre(nv);
   const double scale = sign * box.du() * box.dv();
+  out.reserve(size_t(out.size()) + size_t(nu) * nv);
   for (int b = 0; b < nv; ++b) {
     const double v = box.v0 + rv.x[b] * box.dv();
     for (int a = 0; a < nu; ++a) {
@@ -36,6 +42,7 @@ void sample_box_duffy(const Shape& shape, double sign, const ParamBox& box, bool
   const double cu = high_u ? box.u1 : box.u0, cv = high_v ? box.v1 : box.v0;
   const double eu = high_u ? -box.du() : box.du(), ev = high_v ? -box.dv() : box.dv();
   const double scale = sign * box.du() * box.dv();
+  out.reserve(size_t(out.size()) + 2 * size_t(n) * n);
   for (int tri = 0; tri < 2; ++tri)
     for (int b = 0; b < n; ++b)
       for (int a = 0; a < n; ++a) {

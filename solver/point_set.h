@@ -13,6 +13,7 @@ struct PointSet {
   std::vector<double> nx, ny, nz;  // weighted front normals
   int size() const { return int(x.size()); }
   void clear();
+  void reserve(size_t n);  // room for n points in all (one allocation per array)
   void push(const Vec3& p, const Vec3& n);
 };
 
