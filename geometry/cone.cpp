@@ -60,6 +60,15 @@ Bounds Cone::bounds(const ParamBox& box) const {
                    std::max(r0_, r1_));
 }
 
+std::pair<double, double> Cone::extent(const Vec3& dir, const ParamBox& box) const {
+  // As bounds(), along dir alone: linear in h, a sinusoid in φ.
+  detail::RangeBuilder rb;
+  for (double p : detail::arc_extreme_angles_along(f_, dir, box.v0, box.v1))
+    for (double h : {box.u0, box.u1}) rb.add(dir.dot(eval(h, p).x));
+  return rb.finish(dir.norm() * (c_.norm() + std::max({H_, std::abs(box.u0), std::abs(box.u1)}) +
+                                 std::max(r0_, r1_)));
+}
+
 NormalCone Cone::normal_cone(const ParamBox& box) const {
   // The normal depends on φ only, and its angle to the normal at the centre
   // φc grows with |φ − φc|: (cos(φ − φc) + k²)/(1 + k²). So the φ ends are the

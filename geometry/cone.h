@@ -16,6 +16,7 @@ class Cone final : public Shape {
   double orientation() const override { return -1.0; }
   double area() const override;
   Bounds bounds(const ParamBox& box) const override;
+  std::pair<double, double> extent(const Vec3& dir, const ParamBox& box) const override;
   NormalCone normal_cone(const ParamBox& box) const override;
   ConvexBody enclosing_body() const override;
   // Exact for half-spaces (a cylinder standing on its base's plane) and for

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/frame.h"
@@ -68,16 +69,41 @@ void for_each_half_turn(double psi, double lo, double hi, F&& f) {
     f(std::clamp(psi + m * kPi, lo, hi));
 }
 
+// Appends the angles in [lo, hi] where d · (cos φ e1 + sin φ e2) peaks.
+inline void add_arc_peaks(const Frame& f, const Vec3& d, double lo, double hi, std::vector<double>& phis) {
+  const double a = d.dot(f.e1), b = d.dot(f.e2);
+  if (a != 0 || b != 0) for_each_half_turn(std::atan2(b, a), lo, hi, [&](double p) { phis.push_back(p); });
+}
+
 // The angles in [lo, hi] where some world coordinate of the circle
 // cos φ e1 + sin φ e2 peaks, plus the ends: with them, the extremes of any
 // coordinate over an arc are among finitely many evaluated points.
 inline std::vector<double> arc_extreme_angles(const Frame& f, double lo, double hi) {
   std::vector<double> phis{lo, hi};
-  for (int k = 0; k < 3; ++k)
-    if (f.e1[k] != 0 || f.e2[k] != 0)
-      for_each_half_turn(std::atan2(f.e2[k], f.e1[k]), lo, hi, [&](double p) { phis.push_back(p); });
+  for (int k = 0; k < 3; ++k) add_arc_peaks(f, Vec3::Unit(k), lo, hi, phis);
   return phis;
 }
+
+// The same for one direction d only: the arc's extremes along d.
+inline std::vector<double> arc_extreme_angles_along(const Frame& f, const Vec3& d, double lo, double hi) {
+  std::vector<double> phis{lo, hi};
+  add_arc_peaks(f, d, lo, hi, phis);
+  return phis;
+}
+
+// The range of d · x over points found analytically, padded like BoxBuilder.
+class RangeBuilder {
+ public:
+  void add(double s) { lo_ = std::min(lo_, s), hi_ = std::max(hi_, s); }
+  std::pair<double, double> finish(double scale) const {
+    const double pad = 64.0 * std::numeric_limits<double>::epsilon() * scale;
+    return {lo_ - pad, hi_ + pad};
+  }
+
+ private:
+  double lo_ = std::numeric_limits<double>::infinity();
+  double hi_ = -std::numeric_limits<double>::infinity();
+};
 
 // A frame handed to a shape must be the right-handed orthonormal kind
 // make_frame builds; a left-handed one would silently flip the front side.

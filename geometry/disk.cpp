@@ -43,6 +43,14 @@ Bounds Disk::bounds(const ParamBox& box) const {
   return bb.finish(c_.norm() + std::max({r1_, std::abs(box.u0), std::abs(box.u1)}));
 }
 
+std::pair<double, double> Disk::extent(const Vec3& dir, const ParamBox& box) const {
+  // As bounds(), along dir alone: linear in ρ, a sinusoid in φ.
+  detail::RangeBuilder rb;
+  for (double p : detail::arc_extreme_angles_along(f_, dir, box.v0, box.v1))
+    for (double r : {box.u0, box.u1}) rb.add(dir.dot(eval(r, p).x));
+  return rb.finish(dir.norm() * (c_.norm() + std::max({r1_, std::abs(box.u0), std::abs(box.u1)})));
+}
+
 NormalCone Disk::normal_cone(const ParamBox&) const { return {f_.axis, 0.0}; }  // planar
 
 bool Disk::blocks_segment(const Vec3& p, const Vec3& q) const {

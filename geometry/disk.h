@@ -14,6 +14,7 @@ class Disk final : public Shape {
   double area() const override;
   bool planar() const override { return true; }
   Bounds bounds(const ParamBox& box) const override;
+  std::pair<double, double> extent(const Vec3& dir, const ParamBox& box) const override;
   NormalCone normal_cone(const ParamBox& box) const override;
   // Exact for bodies whose axis is the disk's normal (a cylinder's or cone's
   // end disk, a hemisphere's base), where the corner test cannot succeed.

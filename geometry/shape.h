@@ -63,6 +63,12 @@ class Shape {
   virtual bool affine() const { return false; }
   // Conservative bounds of the image of `box`.
   virtual Bounds bounds(const ParamBox& box) const;
+  // The range [lo, hi] of dir · x over the image of `box`, conservative:
+  // bounds along one direction of the caller's choosing (a plane's normal,
+  // where the axis-aligned box of a tilted patch says little). By default
+  // the corners (affine and bilinear shapes: exact) or those of bounds(box);
+  // cones, cylinders, disks and spheres find it exactly, up to rounding.
+  virtual std::pair<double, double> extent(const Vec3& dir, const ParamBox& box) const;
   // A ball (centre, radius) containing the image of `box`; by default the
   // ball around bounds(box).
   virtual std::pair<Vec3, double> bounding_ball(const ParamBox& box) const;

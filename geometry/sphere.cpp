@@ -70,6 +70,20 @@ Bounds Sphere::bounds(const ParamBox& box) const {
   return bb.finish(c_.norm() + R_);
 }
 
+std::pair<double, double> Sphere::extent(const Vec3& dir, const ParamBox& box) const {
+  // As bounds(), along dir alone: d·x = d·c + R (sin θ B(φ) + cos θ a),
+  // B(φ) = d·e1 cos φ + d·e2 sin φ, a = d·axis.
+  const double ta = box.u0, tb = box.u1, a = dir.dot(f_.axis);
+  detail::RangeBuilder rb;
+  for (double p : detail::arc_extreme_angles_along(f_, dir, box.v0, box.v1)) {
+    std::vector<double> thetas{ta, tb};
+    const double b = dir.dot(f_.e1) * std::cos(p) + dir.dot(f_.e2) * std::sin(p);
+    if (b != 0 || a != 0) detail::for_each_half_turn(std::atan2(b, a), ta, tb, [&](double t) { thetas.push_back(t); });
+    for (double t : thetas) rb.add(dir.dot(eval(t, p).x));
+  }
+  return rb.finish(dir.norm() * (c_.norm() + R_));
+}
+
 NormalCone Sphere::normal_cone(const ParamBox& box) const {
   // Axis: the normal n_c at the box centre (θc, φc). The angle to n(θ, φ) grows
   // as n·n_c = sin θ sin θc cos(φ − φc) + cos θ cos θc falls; sin θ sin θc ≥ 0,

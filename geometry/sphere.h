@@ -14,6 +14,7 @@ class Sphere final : public Shape {
   SurfacePoint eval(double theta, double phi) const override;
   double area() const override;
   Bounds bounds(const ParamBox& box) const override;
+  std::pair<double, double> extent(const Vec3& dir, const ParamBox& box) const override;
   // The smaller of the sphere itself and the ball around the box bounds.
   std::pair<Vec3, double> bounding_ball(const ParamBox& box) const override;
   NormalCone normal_cone(const ParamBox& box) const override;

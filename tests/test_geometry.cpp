@@ -341,9 +341,11 @@ TEST(FrontNormal, SurfaceSignCombinesOrientationAndFlip) {
 // ---------------------------------------------------------------- bounds & cones
 
 // Random sub-boxes of the domain (some degenerate to a line), each sampled on
-// a grid including its edges: every point must be inside bounds(box), every
-// front normal inside normal_cone(box).
-void check_bounds_and_cones(const Shape& s, const std::string& name, unsigned seed) {
+// a grid including its edges: every point must be inside bounds(box) and
+// within extent(dir, box) along a random direction, every front normal
+// inside normal_cone(box). `tight`: the extent is the sampled range to
+// within the grid's resolution (the analytic shapes).
+void check_bounds_and_cones(const Shape& s, const std::string& name, unsigned seed, bool tight = true) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(0, 1);
   const ParamBox d = s.domain();
@@ -361,11 +363,16 @@ void check_bounds_and_cones(const Shape& s, const std::string& name, unsigned se
     const Bounds bb = s.bounds(box);
     const NormalCone nc = s.normal_cone(box);
     EXPECT_NEAR(nc.axis.norm(), 1, 1e-14);
+    const Vec3 dir = Vec3(U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5).normalized();
+    const auto [lo, hi] = s.extent(dir, box);
+    double seen_lo = 1e300, seen_hi = -1e300;
     const int m = 13;
     for (int i = 0; i <= m; ++i)
       for (int j = 0; j <= m; ++j) {
         const double u = box.u0 + box.du() * i / m, v = box.v0 + box.dv() * j / m;
         const Vec3 x = s.eval(u, v).x;
+        seen_lo = std::min(seen_lo, dir.dot(x)), seen_hi = std::max(seen_hi, dir.dot(x));
+        EXPECT_TRUE(lo <= dir.dot(x) && dir.dot(x) <= hi) << name << " trial " << trial << " point outside extent";
         EXPECT_TRUE((x.array() >= bb.lo.array()).all() && (x.array() <= bb.hi.array()).all())
             << name << " trial " << trial << " point outside bounds";
         const Vec3 n = s.front_normal(u, v);
@@ -373,6 +380,21 @@ void check_bounds_and_cones(const Shape& s, const std::string& name, unsigned se
         EXPECT_LE(angle(n, nc.axis), nc.half_angle + 1e-12)
             << name << " trial " << trial << " normal outside cone";
       }
+    // Tight: a finer grid's range reaches the extent to within what a
+    // coordinate can move between its points (an arc of 1/64 of the box's
+    // span: under 0.2 % of the box's size).
+    if (tight) {
+      const int f = 64;
+      for (int i = 0; i <= f; ++i)
+        for (int j = 0; j <= f; ++j) {
+          const double x = dir.dot(s.eval(box.u0 + box.du() * i / f, box.v0 + box.dv() * j / f).x);
+          seen_lo = std::min(seen_lo, x), seen_hi = std::max(seen_hi, x);
+        }
+      const double slack = 0.002 * (bb.hi - bb.lo).norm();
+      EXPECT_TRUE(seen_lo - lo <= slack && hi - seen_hi <= slack)
+          << name << " trial " << trial << ": [" << lo << ", " << hi << "] sampled [" << seen_lo << ", "
+          << seen_hi << "]";
+    }
   }
 }
 
@@ -383,7 +405,7 @@ TEST(BoundsAndCones, ContainSampledPointsAndNormals) {
 
 TEST(BoundsAndCones, FallbackImplementationsAreConservative) {
   const Torus t(tilted(), 2.0, 0.7);
-  check_bounds_and_cones(t, "torus (fallbacks)", 99);
+  check_bounds_and_cones(t, "torus (fallbacks)", 99, false);
 }
 
 TEST(BoundsAndCones, AnalyticOnesAreTight) {
