@@ -12,6 +12,30 @@ double angle_between(const Vec3& a, const Vec3& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+// The range of n_a · (x − p_a) over the points x of `b`, for a planar `a`
+// (n_a its front unit normal, p_a a point of its plane): exact for every
+// shape but the fallback (Shape::extent), where b's axis-aligned box would
+// reach far across the plane of a tilted patch.
+std::pair<double, double> plane_offsets(const Region& a, const Region& b) {
+  const Vec3 n = a.cone.axis.normalized();
+  const auto [lo, hi] = b.shape->extent(n, b.box);
+  const double at = n.dot(a.anchor);
+  return {lo - at, hi - at};
+}
+
+// How far every point of `b` lies from the plane of a planar `a`, at least
+// (≤ 0 when this says nothing): parallel plates get their separation
+// however they are turned, where the boxes of tilted ones overlap (coaxial
+// disks at a thin gap, tilted, had been taken for touching; so had a pipe
+// just above a tilted plate). Less a relative slack for round-off:
+// touching surfaces must stay at ≤ 0.
+double off_plane_lower_bound(const Region& a, const Region& b) {
+  if (!a.planar) return 0.0;
+  const auto [lo, hi] = plane_offsets(a, b);
+  const double slack = 1e-12 * (a.anchor.norm() + b.center.norm() + b.radius);
+  return std::max(lo, -hi) - slack;
+}
+
 }  // namespace
 
 Region make_region(const Shape& shape, double sign, const ParamBox& box) {
@@ -74,7 +98,7 @@ void split_region(const Region& r, Region& first, Region& second) {
 double distance_lower_bound(const Region& a, const Region& b) {
   const double spheres = (a.center - b.center).norm() - a.radius - b.radius;
   const Vec3 gap = (a.aabb.lo - b.aabb.hi).cwiseMax(b.aabb.lo - a.aabb.hi).cwiseMax(0.0);
-  return std::max(spheres, gap.norm());
+  return std::max({spheres, gap.norm(), off_plane_lower_bound(a, b), off_plane_lower_bound(b, a)});
 }
 
 double sampled_distance(const Region& a, const Region& b) {
@@ -94,22 +118,8 @@ double sampled_distance(const Region& a, const Region& b) {
 
 Facing side_facing(const Region& a, const Region& b) {
   if (a.planar) {
-    // Exact: which side of a's plane b's hull points lie on.
-    const Vec3 n = a.cone.axis.normalized();
-    const Vec3& p0 = a.anchor;
-    double lo = 1e300, hi = -1e300;
-    for (int k = 0; k < b.hull_size; ++k) {
-      const double s = n.dot(b.hull[k] - p0);
-      lo = std::min(lo, s), hi = std::max(hi, s);
-    }
-    if (b.planar) {
-      // b lies in its plane within its ball: within a disk of the same radius
-      // around the ball centre's projection. Exact for parallel planes.
-      const Vec3 nb = b.cone.axis.normalized();
-      const Vec3 c = b.center - nb * nb.dot(b.center - b.anchor);
-      const double mid = n.dot(c - p0), half = b.radius * (n - nb * n.dot(nb)).norm();
-      lo = std::max(lo, mid - half), hi = std::min(hi, mid + half);
-    }
+    // Exact: which side of a's plane b lies on.
+    const auto [lo, hi] = plane_offsets(a, b);
     const double eps = 1e-12 * (a.radius + b.radius + (a.center - b.center).norm());
     if (hi <= eps) return Facing::none;
     if (lo >= -eps) return Facing::all;

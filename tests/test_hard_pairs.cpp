@@ -488,6 +488,18 @@ TEST_P(HardPairs, SphereTouchingACylindersSideInsideAPatch) {
 }
 TEST(HardPairsAt1e6, SphereAtGap1e3BesideACylindersSide) { expect_sphere_beside_cylinder(1e-3L, 0, 2, 4, 1e-6); }
 
+// A point (x → R x + t) or a vector (x → R x) of a floor scene turned by
+// the shared suite's rational rotation and moved: every F is unchanged, so
+// the floor frame's references hold, while the boxes of the tilted patches
+// overlap where the upright ones do not.
+std::string tilted(LD x, LD y, LD z, bool point) {
+  const LD R[3][3] = {{0.36L, -0.8L, 0.48L}, {0.928L, 0.36L, -0.096L}, {-0.096L, 0.48L, 0.872L}};
+  const LD t[3] = {0.3L, -0.7L, 1.1L};
+  LD v[3];
+  for (int i = 0; i < 3; ++i) v[i] = R[i][0] * x + R[i][1] * y + R[i][2] * z + (point ? t[i] : 0);
+  return "[" + num(v[0]) + ", " + num(v[1]) + ", " + num(v[2]) + "]";
+}
+
 // A body (one scene line, `patches` patches) lying on the 4 × 6 floor of
 // [nx, ny] patches: every entry both ways and both surface factors against
 // ref(a, xa, xb, ya, yb), body patch a → floor cell [xa, xb] × [ya, yb];
@@ -547,6 +559,42 @@ TEST_P(HardPairs, CylinderLyingOnAPlate) { expect_cylinder_on_floor(0, 1, 1, 1, 
 TEST_P(HardPairs, CylinderLyingOnAPlateContactOnPatchEdges) { expect_cylinder_on_floor(0, 2, 4, 2, 2, GetParam()); }
 TEST_P(HardPairs, CylinderLyingOnAPlateContactInsidePatches) { expect_cylinder_on_floor(0, 2, 3, 2, 3, GetParam()); }
 TEST_P(HardPairs, CylinderLyingOnAPlateEndsOffTheGrid) { expect_cylinder_on_floor(0, 1, 1, 1, 1, GetParam(), 0.1L); }
+// The scene where tilting went wrong (docs/accuracy.md, "Tilted thin
+// gaps"): a pipe of radius 0.5, x ∈ [−1, 1], its axis at y = 0.3 and height
+// 0.5 + gap over the plate [−2, 2]², grids [2, 3] on both, the pipe's φ from
+// +z, the whole turned and moved. Entries had been 1.6e-6 off with
+// estimates of 5e-10 at 1e-8; every one, both ways, and both surface
+// factors against the long-double reference now.
+void expect_pipe_over_tilted_plate(LD gap, double tol) {
+  const LD R = 0.5L, zc = R + gap, yc = 0.3L;
+  const ViewFactorResult r = solve(
+      "surfaces:\n  - {name: plate, type: rectangle, origin: " + tilted(-2, -2, 0, true) + ", u: " +
+          tilted(4, 0, 0, false) + ", v: " + tilted(0, 4, 0, false) + ", patches: [2, 3]}\n"
+          "  - {name: pipe, type: cylinder, center: " + tilted(-1, yc, zc, true) + ", axis: " + tilted(1, 0, 0, false) +
+          ", ref: " + tilted(0, 0, 1, false) + ", radius: 0.5, height: 2, patches: [2, 3]}\n",
+      tol);
+  expect_sane(r);
+  LD total = 0;
+  const LD pipe_area = 2 * kPi * R * 2;
+  for (int a = 0; a < 6; ++a) {  // pipe patch a: x cell a % 2, φ cell a / 2 (from +z: φ_ref = 90° + φ)
+    const LD x0 = -1 + LD(a % 2), x1 = x0 + 1;
+    const LD f0 = kPi / 2 + 2 * kPi * (a / 2) / 3, f1 = f0 + 2 * kPi / 3;
+    const LD area_a = (x1 - x0) * R * (f1 - f0);
+    for (int b = 0; b < 6; ++b) {  // plate cell b: x cell b % 2, y cell b / 2 (y from the pipe's axis)
+      const LD xa = -2 + 2 * LD(b % 2), xb = xa + 2;
+      const LD ya = -2 + 4 * LD(b / 2) / 3 - yc, yb = ya + LD(4) / 3;
+      const LD f = reference::cylinder_patch_to_floor(R, zc, x0, x1, f0, f1, xa, xb, ya, yb);
+      const int64_t i = r.first_patch[1] + a, j = r.first_patch[0] + b;
+      expect_entry(r, i, j, f, tol);
+      expect_entry(r, j, i, f * area_a / ((xb - xa) * (yb - ya)), tol);
+      total += f * area_a / pipe_area;
+    }
+  }
+  expect_surface(r, 1, 0, total, tol);
+  expect_surface(r, 0, 1, total * pipe_area / 16, tol);
+}
+TEST_P(HardPairs, PipeAtGap1e3OverATiltedPlate) { expect_pipe_over_tilted_plate(1e-3L, GetParam()); }
+TEST_P(HardPairs, PipeLyingOnATiltedPlate) { expect_pipe_over_tilted_plate(0, GetParam()); }
 
 // A cone frustum (radii 1 and 0.5, height 2) lying on the same plate along
 // a generator: axis (cos β, 0, sin β) with sin β = k/√(1 + k²), k = −1/4, so

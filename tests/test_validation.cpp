@@ -187,6 +187,27 @@ surfaces:
   expect_surface(r, 0, 1, reference::coaxial_disks(1, 1, 1e-3L), 1e-6);
 }
 
+// The same disks tilted: their bounding boxes overlap, and the pair had
+// been taken for touching (distance bound 0), its estimates below the
+// error (1e-4 on [3, 4]: 1.4e-4 off, estimated 7e-5; 1e-6: 1.0e-6 off,
+// estimated 7.4e-7). The off-plane bound gives them their gap back.
+TEST(ThinGaps, TiltedCoaxialDisksAtGap1e3) {
+  const long double n[3] = {0, 0.6L, 0.8L}, h = 1e-3L;
+  for (const char* grid : {"[1, 1]", "[3, 4]"})
+    for (const double ratio : {1.0, 0.99})
+      for (const double tol : {1e-4, 1e-6}) {
+        const std::string yaml = std::string("surfaces:\n") +
+            "  - {name: a, type: disk, center: [0.1, 0.2, 0.3], normal: [0, 0.6, 0.8], radius: 1, patches: " +
+            grid + "}\n  - {name: b, type: disk, center: [0.1, " +
+            std::to_string(double(0.2L + h * n[1])) + ", " + std::to_string(double(0.3L + h * n[2])) +
+            "], normal: [0, -0.6, -0.8], radius: " + std::to_string(ratio) + ", patches: " + grid + "}\n";
+        SCOPED_TRACE(yaml + " tol " + std::to_string(tol));
+        const ViewFactorResult r = solve(yaml, tol);
+        expect_sane(r);
+        expect_surface(r, 0, 1, reference::coaxial_disks(1, (long double)ratio, h), tol);
+      }
+}
+
 TEST(Degenerate, DiskOfRadius1e6Beside1e3) {
   // A disk of radius 1e-6 facing one of radius 1e3 at distance 1: area
   // ratio 1e18; F small → large = closed form, large → small by reciprocity.
