@@ -8,6 +8,7 @@
 #include "geometry/convex_body.h"
 #include "geometry/segment.h"
 
+#include "solver/bilinear_front.h"
 #include "solver/patches.h"
 
 namespace vfs {
@@ -225,7 +226,22 @@ ShaftResult Occluders::classify(const Region& a, int sa, const Region& b, int sb
     if (o.surface == sa || o.surface == sb) {
       if (!can_shadow_own_pairs_[o.surface]) continue;
       if (sa == sb && chords_never_cross_[o.surface]) continue;
+      // A bilinear quad's segments to a polygon wholly on its front side
+      // (bilinear_front.h) never meet it again: a saddle in a box.
+      const BilinearMap* map = o.shape->bilinear_map();
+      if (sa != sb && chords_never_cross_[o.surface] && map && !o.planar) {
+        const Region& own = o.surface == sa ? a : b;
+        const Region& other = o.surface == sa ? b : a;
+        if (BilinearFront(*map, own.sign).holds_in_front(other, 1e-12)) continue;
+      }
     }
+    // A bilinear quad between two polygons on one side of it whose
+    // segments cannot dip below it (bilinear_front.h): a wall and the lid
+    // over a saddle.
+    if (const BilinearMap* map = o.shape->bilinear_map(); map && !o.planar && o.surface != sa && o.surface != sb &&
+                                                         (BilinearFront(*map, 1.0).separates_nothing(a, b, 1e-12) ||
+                                                          BilinearFront(*map, -1.0).separates_nothing(a, b, 1e-12)))
+      continue;
     // Bounding volumes: the union box, then the capsule around the centres.
     const Bounds& ob = o.whole.aabb;
     if ((ob.lo.array() > hi.array() + eps).any() || (ob.hi.array() < lo.array() - eps).any()) continue;
