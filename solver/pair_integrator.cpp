@@ -173,6 +173,34 @@ double pair_at_order(const Region& a, const Region& b, const Plan& plan, int ord
 // corners of its parameter box (rectangles, triangles, planar quads).
 bool is_polygon(const Region& r) { return r.planar && r.hull_size == 4; }
 
+// A region of a non-planar bilinear quad (a saddle).
+bool is_twisted_quad(const Region& r) { return !r.planar && r.shape->bilinear_map() != nullptr; }
+
+// Whether the part of `poly` that the points of a twisted quad's cell see
+// changes shape inside the cell: where a point's tangent plane passes a
+// polygon vertex, or the point crosses the polygon's plane. Both
+// n(s, t) · (v − x(s, t)) and N · (x(s, t) − v) are bilinear in (s, t) on
+// a bilinear map (n = x_s × x_t is affine, and n · x_s t, n · x_t s and
+// the s² t, s t² terms cancel), so their sign over a box is read exactly
+// at its corners. Across such a curve the outer integrand has a kink.
+bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
+  const double eps = 1e-12 * (cell.radius + (cell.center - poly.v[0]).norm());
+  double lo[5], hi[5];
+  std::fill(lo, lo + 5, 1e300), std::fill(hi, hi + 5, -1e300);
+  for (double u : {cell.box.u0, cell.box.u1})
+    for (double v : {cell.box.v0, cell.box.v1}) {
+      const SurfacePoint sp = cell.shape->eval(u, v);
+      const Vec3 n = sp.xu.cross(sp.xv);
+      for (int k = 0; k < 5; ++k) {
+        const double f = k < 4 ? n.dot(poly.v[k] - sp.x) : poly.normal.dot(sp.x - poly.v[0]);
+        lo[k] = std::min(lo[k], f), hi[k] = std::max(hi[k], f);
+      }
+    }
+  for (int k = 0; k < 5; ++k)
+    if (lo[k] < -eps && hi[k] > eps) return true;
+  return false;
+}
+
 Polygon4 polygon_of(const Region& r) {
   // hull holds (u0,v0), (u0,v1), (u1,v0), (u1,v1): reorder around the boundary.
   return {{r.hull[0], r.hull[2], r.hull[3], r.hull[1]}, r.cone.axis.normalized()};
@@ -524,7 +552,7 @@ struct Recursion {
     if (gap > 0) {
       // F(p → polygon) ≤ 1, so the cell's sum is at most its area.
       const double rel = budget / std::min(magnitude(outer, inner, gap), outer.area);
-      if (side_facing(outer, inner) == Facing::all && side_facing(inner, outer) == Facing::all) {
+      if (outer.planar && side_facing(outer, inner) == Facing::all && side_facing(inner, outer) == Facing::all) {
         // Nothing clipped: the outer integrand is singular only near the
         // polygon's edges, not wherever the polygon is near (plates at a
         // thin gap: the middle of a patch is smooth).
@@ -556,6 +584,13 @@ struct Recursion {
       work += kExactCost * e.evaluations;
       e.value = hi;
       e.error = std::abs(hi - lo);
+      // A twisted quad's cell crossed by a kink curve: two orders can agree
+      // by accident, three hardly; widen the larger difference.
+      if (!outer.planar && polygon_view_kinked(outer, poly)) {
+        const double higher = exact_inner_pair(outer, poly, n + 4, e.evaluations);
+        e.error = kKinkSafety * std::max(e.error, std::abs(higher - hi));
+        e.value = higher;
+      }
       if ((e.error <= budget && !sliver_at_contact) || !may_split) {
         e.hard = e.error > budget;
         total.add(e);
@@ -889,11 +924,15 @@ struct Recursion {
       }
     }
     // Near or partly back-facing planar pairs with a polygon side: its inner
-    // integral is exact, so only the other side needs quadrature. (A curved
-    // outer side would see the polygon clipped differently from every point,
+    // integral is exact, so only the other side needs quadrature. A curved
+    // outer side sees the polygon clipped differently from every point,
     // which puts kinks into the outer integrand: the cut-resolving path below
-    // keeps the curved side inner instead.)
-    if (a.planar && b.planar && (is_polygon(a) || is_polygon(b)) &&
+    // keeps the curved side inner instead — except for a twisted quad, whose
+    // kink curves are located exactly (polygon_view_kinked): a saddle's
+    // patch and a wall along its straight edge.
+    const bool flat = a.planar && b.planar && (is_polygon(a) || is_polygon(b));
+    const bool twisted = (is_twisted_quad(a) && is_polygon(b)) || (is_twisted_quad(b) && is_polygon(a));
+    if ((flat || twisted) &&
         (!plan.smooth || rule_order(a, b, distance_lower_bound(a, b), budget) > kMaxSmoothOrder)) {
       const bool inner_is_b = is_polygon(b) && (!is_polygon(a) || b.area >= a.area);
       const Region& inner = inner_is_b ? b : a;
