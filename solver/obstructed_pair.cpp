@@ -415,6 +415,10 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   Inner in{inner, occ, candidates, exact, outline, {}, count, exact ? nullptr : ball, nullptr, {}, 0, false, {}, false, nullptr, {}};
   if (!(b_poly || a_poly)) in.ball = nullptr;
   for (int k : candidates) in.blockers.push_back(&occ.items()[k].outline);
+  // A twisted quad standing on the outer side's edge (a saddle in a box)
+  // hides a part that grows like √ of the distance from it: graded.
+  for (int k : candidates)
+    in.graded = in.graded || (!occ.items()[k].planar && occ.items()[k].shape->bilinear_map() != nullptr);
   PairEstimate total;
   ConvexOutline outer_outline;
   if (in.exact && polygon_outline(outer, outer_outline) && is_convex(outer_outline))
