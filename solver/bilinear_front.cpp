@@ -56,7 +56,8 @@ bool BilinearFront::separates_nothing(const Region& a, const Region& b, double s
   double kappa = 0;
   for (double ds : {bs0 - as1, bs1 - as0})
     for (double dt : {bt0 - at1, bt1 - at0}) kappa = std::max(kappa, -sigma_ * ds * dt);
-  return std::sqrt(std::max(ha, 0.0)) + std::sqrt(std::max(hb, 0.0)) >= std::sqrt(kappa) * (1 + 1e-12);
+  // Equality is a tangency (h ≥ 0 all along): a set of no measure.
+  return std::sqrt(std::max(ha, 0.0)) + std::sqrt(std::max(hb, 0.0)) >= std::sqrt(kappa) - slack;
 }
 
 }  // namespace vfs

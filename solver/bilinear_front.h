@@ -29,7 +29,8 @@ class BilinearFront {
   bool holds_in_front(const Region& r, double slack) const { return lowest_height(r) >= -slack; }
   // Certain: both regions on this side (h ≥ −slack) and no segment between
   // them dips below the surface: √min h(a) + √min h(b) ≥ √(max κ), κ from the
-  // ranges of s and t over each region's hull points.
+  // ranges of s and t over each region's hull points (equality, within
+  // `slack`, is a tangency: a set of no measure).
   bool separates_nothing(const Region& a, const Region& b, double slack) const;
 
  private:
