@@ -591,6 +591,11 @@ struct Recursion {
         e.error = kKinkSafety * std::max(e.error, std::abs(higher - hi));
         e.value = higher;
       }
+      // A twisted quad's cell on the contact: the dihedral angle turns along
+      // it, and graded cells converge algebraically there (a saddle's corner
+      // patch on two walls at 1e-8: error 2.14e-11, estimate 2.17e-11).
+      // Widen as for a kink (DESIGN.md §1).
+      if (!outer.planar && gap <= 0) e.error *= kKinkSafety;
       if ((e.error <= budget && !sliver_at_contact) || !may_split) {
         e.hard = e.error > budget;
         total.add(e);

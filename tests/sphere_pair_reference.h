@@ -16,15 +16,17 @@ namespace vfs::reference {
 
 using LD = long double;
 
-// ∫ f over [a, b] by tanh-sinh (double-exponential) with step h = 1/32:
-// endpoint singularities (square roots, the touching contact) cost nothing.
+// ∫ f over [a, b] by tanh-sinh (double-exponential) with step h = 1/steps
+// over t ∈ [−4, 4]: endpoint singularities (square roots, the touching
+// contact) cost nothing. 32 steps by default; 8 (65 points) already reach
+// ~1e-15 on integrands analytic inside.
 template <class F>
-LD tanh_sinh(F f, LD a, LD b) {
+LD tanh_sinh(F f, LD a, LD b, int steps = 32) {
   if (!(b > a)) return 0;
-  constexpr LD h = 1.0L / 32, half_pi = std::numbers::pi_v<LD> / 2;
+  const LD h = 1.0L / steps, half_pi = std::numbers::pi_v<LD> / 2;
   const LD mid = (a + b) / 2, rad = (b - a) / 2;
   LD sum = 0;
-  for (int k = -128; k <= 128; ++k) {
+  for (int k = -4 * steps; k <= 4 * steps; ++k) {
     const LD t = k * h, s = half_pi * std::sinh(t), ch = std::cosh(s);
     const LD x = std::tanh(s), w = half_pi * std::cosh(t) / (ch * ch);
     // Distance to the nearer end, without the cancellation of 1 − tanh.
