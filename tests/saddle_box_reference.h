@@ -89,8 +89,10 @@ inline LD z_kernel(LD rho2, LD z0, LD z1) {
 
 // The part of A_a F(a → b) that the saddle hides. For these walls one of Δx,
 // Δy is constant along b's edge, so κ is affine in b's u: the interval where
-// κ > h(p) is exact.
+// κ > h(p) is exact. (The inner two integrals at 65 points agree with 129 to
+// 1e-16 here; the outer one keeps 129.)
 inline LD hidden_walls(const Wall& a, const Wall& b) {
+  constexpr int kInnerSteps = 8;
   const auto kappa = [&](LD ua, LD ub) { return -(b.X(ub) - a.X(ua)) * (b.Y(ub) - a.Y(ua)); };
   // Over p = (X(ua), Y(ua), bottom + hp) and q's edge point ub: the kernel
   // over q's hidden heights.
@@ -115,9 +117,9 @@ inline LD hidden_walls(const Wall& a, const Wall& b) {
                 const LD cut = std::clamp((hp - k0) / (k1 - k0), LD(0), LD(1));
                 (k1 > k0 ? lo : hi) = cut;
               }
-              return tanh_sinh([&](LD ub) { return at_edge_point(ua, hp, ub); }, lo, hi, kSteps);
+              return tanh_sinh([&](LD ub) { return at_edge_point(ua, hp, ub); }, lo, hi, kInnerSteps);
             },
-            0, std::max({k0, k1, LD(0)}), kSteps);
+            0, std::max({k0, k1, LD(0)}), kInnerSteps);
       },
       0, 1, kSteps);
 }

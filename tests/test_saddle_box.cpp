@@ -118,8 +118,9 @@ TEST_P(SaddleBox, EntriesAndRowsAgainstTheReference) {
               worst_error, least_ratio, worst_row);
 }
 
-INSTANTIATE_TEST_SUITE_P(Tolerances, SaddleBox, ::testing::Values(1e-6, 1e-8),
-                         [](const auto& info) { return info.param == 1e-6 ? "tol1e6" : "tol1e8"; });
+INSTANTIATE_TEST_SUITE_P(Tolerances, SaddleBox, ::testing::Values(1e-4, 1e-6, 1e-8), [](const auto& info) {
+  return info.param == 1e-4 ? "tol1e4" : info.param == 1e-6 ? "tol1e6" : "tol1e8";
+});
 
 }  // namespace
 }  // namespace vfs
