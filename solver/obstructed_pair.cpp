@@ -54,6 +54,7 @@ struct Inner {
   // of a sphere (blocked_sphere_cap_view.h); cyl_tol as above.
   const Occluder* cap_ball = nullptr;
   SphereTarget sphere;
+  bool quad = false;  // a twisted quad among the candidates (graded, three orders)
 
   double at(const Vec3& p, const Vec3& m) const {
     double v;
@@ -198,7 +199,16 @@ Leaf<Region> evaluate(const Region& o, const Inner& in, int depth) {
   const int n = in.graded ? kGradedOrder : kStartOrder<Region>;
   const double lo = outer_sum(o, in, n);
   const double hi = outer_sum(o, in, n + 2, in.graded ? &parts : nullptr);
-  return {o, hi, kSafety * std::abs(hi - lo), depth, in.graded ? (parts.u >= parts.v ? 0 : 1) : -1};
+  double diff = std::abs(hi - lo), value = hi;
+  if (in.quad) {
+    // Behind a twisted quad the hidden view ends along curves through the
+    // cell (where h(p) reaches the largest κ): two orders can agree by
+    // accident, three hardly (a saddle h = 0.5 in its box: orders 8 and 10
+    // over a wall's triangle agreed to 8e-10, 5.1e-7 off).
+    value = outer_sum(o, in, n + 4);
+    diff = std::max(diff, std::abs(value - hi));
+  }
+  return {o, value, kSafety * diff, depth, in.graded ? (parts.u >= parts.v ? 0 : 1) : -1};
 }
 
 void split_leaf(const Leaf<Quad>& l, Quad& first, Quad& second) { split_cell(l.cell, first, second); }
@@ -418,7 +428,8 @@ PairEstimate hidden_exchange(const Region& a, const Region& b, const Occluders& 
   // A twisted quad standing on the outer side's edge (a saddle in a box)
   // hides a part that grows like √ of the distance from it: graded.
   for (int k : candidates)
-    in.graded = in.graded || (!occ.items()[k].planar && occ.items()[k].shape->bilinear_map() != nullptr);
+    in.quad = in.quad || (!occ.items()[k].planar && occ.items()[k].shape->bilinear_map() != nullptr);
+  in.graded = in.graded || in.quad;
   PairEstimate total;
   ConvexOutline outer_outline;
   if (in.exact && polygon_outline(outer, outer_outline) && is_convex(outer_outline))

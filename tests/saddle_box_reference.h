@@ -1,12 +1,12 @@
 #pragma once
-// Independent references for the saddle z = x y over the unit square closed
+// Independent references for the saddle z = c x y over the unit square closed
 // by four vertical walls on its edges and a lid at z = 2 (docs/accuracy.md,
 // acc-10w), in long double. None of the solver's code: the point-to-polygon
 // formula of sphere_patch_polygon_reference.h, tanh-sinh, the patch areas of
 // bilinear_quad_reference.h.
 //
-// Blocking, from h = z − x y (the height over the graph): along a segment
-// h(λ) = (1 − λ) h(p) + λ h(q) − κ λ (1 − λ), κ = −Δx Δy. Every point of the
+// Blocking, from h = z − c x y (the height over the graph): along a segment
+// h(λ) = (1 − λ) h(p) + λ h(q) − κ λ (1 − λ), κ = −c Δx Δy. Every point of the
 // box above the saddle has h ≥ 0 and stays over the square, so
 // - a segment from a saddle point towards its front (h'(0) > 0) never meets
 //   it again (h = λ (h'(0) − κ (1 − λ)) and h(1) ≥ 0): the saddle's pairs
@@ -29,24 +29,27 @@ namespace vfs::reference::saddle_box {
 constexpr long double kTop = 2;  // the lid's height
 
 // A wall over an edge of the square: bottom edge (X(u), Y(u)), u ∈ [0, 1]
-// (unit length), at height X Y, up to the lid; N its inward unit normal.
+// (unit length), at height c X Y, up to the lid; N its inward unit normal.
 struct Wall {
   long double x0, y0, dx, dy;  // X = x0 + u dx, Y = y0 + u dy
   LDv normal;
+  long double c = 1;  // the saddle's height
   long double X(long double u) const { return x0 + u * dx; }
   long double Y(long double u) const { return y0 + u * dy; }
-  long double bottom(long double u) const { return X(u) * Y(u); }
+  long double bottom(long double u) const { return c * X(u) * Y(u); }
   std::vector<LDv> polygon() const {
     return {{X(0), Y(0), bottom(0)}, {X(1), Y(1), bottom(1)}, {X(1), Y(1), kTop}, {X(0), Y(0), kTop}};
   }
 };
 
-// The scene's walls x = 0, y = 0, x = 1, y = 1.
-inline const Wall kX0{0, 0, 0, 1, {1, 0, 0}}, kY0{0, 0, 1, 0, {0, 1, 0}}, kX1{1, 0, 0, 1, {-1, 0, 0}},
-    kY1{0, 1, 1, 0, {0, -1, 0}};
+// The scene's walls x = 0, y = 0, x = 1, y = 1 over the saddle of height c.
+inline std::array<Wall, 4> walls(LD c) {
+  return {Wall{0, 0, 0, 1, {1, 0, 0}, c}, Wall{0, 0, 1, 0, {0, 1, 0}, c}, Wall{1, 0, 0, 1, {-1, 0, 0}, c},
+          Wall{0, 1, 1, 0, {0, -1, 0}, c}};
+}
 inline const std::vector<LDv> kLid{{0, 0, kTop}, {1, 0, kTop}, {1, 1, kTop}, {0, 1, kTop}};
 
-inline const BilinearQuad kSaddle{{LVec{0, 0, 0}, LVec{1, 0, 0}, LVec{1, 1, 1}, LVec{0, 1, 0}}};
+inline BilinearQuad saddle(LD c) { return {{LVec{0, 0, 0}, LVec{1, 0, 0}, LVec{1, 1, c}, LVec{0, 1, 0}}}; }
 
 // Every integral below is analytic inside its interval, singular at most at
 // its ends (a touching edge, a square root): tanh-sinh, 129 points.
@@ -56,12 +59,12 @@ constexpr int kSteps = 16;
 // polygon clipped by x's tangent plane) over the box. (Where the tangent
 // plane passes a polygon vertex, n · (v − x) = 0, the integrand has a kink:
 // for these walls, the lid and the [2, 2] grid only on the boxes' edges.)
-inline LD saddle_patch_to_polygon(const Box& P, const std::vector<LDv>& poly) {
+inline LD saddle_patch_to_polygon(const BilinearQuad& quad, const Box& P, const std::vector<LDv>& poly) {
   return tanh_sinh(
       [&](LD s) {
         return tanh_sinh(
             [&](LD t) {
-              const LVec x = kSaddle.at(s, t), n = kSaddle.normal(s, t);
+              const LVec x = quad.at(s, t), n = quad.normal(s, t);
               return point_to_clipped_polygon({x.x, x.y, x.z}, {n.x, n.y, n.z}, poly);
             },
             P.v0, P.v1, kSteps);
@@ -93,7 +96,7 @@ inline LD z_kernel(LD rho2, LD z0, LD z1) {
 // 1e-16 here; the outer one keeps 129.)
 inline LD hidden_walls(const Wall& a, const Wall& b) {
   constexpr int kInnerSteps = 8;
-  const auto kappa = [&](LD ua, LD ub) { return -(b.X(ub) - a.X(ua)) * (b.Y(ub) - a.Y(ua)); };
+  const auto kappa = [&](LD ua, LD ub) { return -a.c * (b.X(ub) - a.X(ua)) * (b.Y(ub) - a.Y(ua)); };
   // Over p = (X(ua), Y(ua), bottom + hp) and q's edge point ub: the kernel
   // over q's hidden heights.
   const auto at_edge_point = [&](LD ua, LD hp, LD ub) {

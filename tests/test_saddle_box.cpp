@@ -8,6 +8,7 @@
 // every row sums to 1 within the sum of its estimates (a closed enclosure).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -24,14 +25,19 @@ namespace ref = reference::saddle_box;
 using reference::Box;
 using reference::LD;
 
-const char* kScene = R"(surfaces:
-  - {name: saddle, type: quad, vertices: [[0,0,0],[1,0,0],[1,1,1],[0,1,0]], patches: [2, 2]}
-  - {name: x0, type: rectangle, origin: [0,0,0], u: [0,1,0], v: [0,0,2]}
-  - {name: y0, type: rectangle, origin: [0,0,0], u: [0,0,2], v: [1,0,0]}
-  - {name: x1, type: polygon, vertices: [[1,0,0],[1,0,2],[1,1,2],[1,1,1]]}
-  - {name: y1, type: polygon, vertices: [[0,1,0],[1,1,1],[1,1,2],[0,1,2]]}
-  - {name: lid, type: rectangle, origin: [0,0,2], u: [0,1,0], v: [1,0,0]}
-)";
+// The saddle z = c x y, the walls x1 and y1 rising with it.
+std::string scene(double c) {
+  char top[32];
+  std::snprintf(top, sizeof top, "%.17g", c);
+  const std::string t = top;
+  return "surfaces:\n"
+         "  - {name: saddle, type: quad, vertices: [[0,0,0],[1,0,0],[1,1," + t + "],[0,1,0]], patches: [2, 2]}\n"
+         "  - {name: x0, type: rectangle, origin: [0,0,0], u: [0,1,0], v: [0,0,2]}\n"
+         "  - {name: y0, type: rectangle, origin: [0,0,0], u: [0,0,2], v: [1,0,0]}\n"
+         "  - {name: x1, type: polygon, vertices: [[1,0,0],[1,0,2],[1,1,2],[1,1," + t + "]]}\n"
+         "  - {name: y1, type: polygon, vertices: [[0,1,0],[1,1," + t + "],[1,1,2],[0,1,2]]}\n"
+         "  - {name: lid, type: rectangle, origin: [0,0,2], u: [0,1,0], v: [1,0,0]}\n";
+}
 
 struct Entry {
   int from_patch;  // a saddle patch, or −1: from the whole surface `from`
@@ -40,22 +46,23 @@ struct Entry {
 };
 
 // The references: saddle patch → wall or lid, wall → wall.
-std::vector<Entry> reference_entries() {
-  const ref::Wall* walls[4] = {&ref::kX0, &ref::kY0, &ref::kX1, &ref::kY1};
+std::vector<Entry> reference_entries(double c) {
+  const std::array<ref::Wall, 4> walls = ref::walls(c);
+  const reference::BilinearQuad quad = ref::saddle(c);
   std::vector<Entry> out;
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 2; ++i) {
       const Box P{LD(i) / 2, LD(i + 1) / 2, LD(j) / 2, LD(j + 1) / 2};
-      const LD area = reference::quad_area(ref::kSaddle, P);
+      const LD area = reference::quad_area(quad, P);
       for (int w = 0; w < 5; ++w) {
-        const std::vector<reference::LDv> poly = w < 4 ? walls[w]->polygon() : ref::kLid;
-        out.push_back({i + 2 * j, 0, w + 1, double(ref::saddle_patch_to_polygon(P, poly) / area)});
+        const std::vector<reference::LDv> poly = w < 4 ? walls[w].polygon() : ref::kLid;
+        out.push_back({i + 2 * j, 0, w + 1, double(ref::saddle_patch_to_polygon(quad, P, poly) / area)});
       }
     }
-  const LD wall_area[4] = {2, 2, 1.5, 1.5};
+  const LD wall_area[4] = {2, 2, 2 - LD(c) / 2, 2 - LD(c) / 2};
   for (int a = 0; a < 4; ++a)
     for (int b = a + 1; b < 4; ++b) {
-      const LD S = ref::walls_exchange(*walls[a], *walls[b]);  // symmetric
+      const LD S = ref::walls_exchange(walls[a], walls[b]);  // symmetric
       out.push_back({-1, a + 1, b + 1, double(S / wall_area[a])});
       out.push_back({-1, b + 1, a + 1, double(S / wall_area[b])});
     }
@@ -78,15 +85,19 @@ void factor(const ViewFactorResult& r, const Entry& e, double& f, double& estima
   f /= area, estimate /= area;
 }
 
-class SaddleBox : public ::testing::TestWithParam<double> {};
+struct BoxCase {
+  double c, tol;
+};
+
+class SaddleBox : public ::testing::TestWithParam<BoxCase> {};
 
 TEST_P(SaddleBox, EntriesAndRowsAgainstTheReference) {
-  static const std::vector<Entry> entries = reference_entries();
-  const double tol = GetParam();
+  const auto [c, tol] = GetParam();
+  const std::vector<Entry> entries = reference_entries(c);
   ComputeOptions opt;
   opt.solver.tolerance = tol;
   opt.solver.enforce = Enforce::none;  // the raw integration is what the tolerance promises
-  const ViewFactorResult r = compute_view_factors(parse_scene(kScene, "saddle_box.yaml"), opt);
+  const ViewFactorResult r = compute_view_factors(parse_scene(scene(c), "saddle_box.yaml"), opt);
   const int64_t n = r.view_factors.rows();
   ASSERT_EQ(n, 11);
   EXPECT_EQ(r.pairs_hard, 0);
@@ -114,13 +125,20 @@ TEST_P(SaddleBox, EntriesAndRowsAgainstTheReference) {
     EXPECT_LE(std::abs(1 - sum), double(n) * tol) << "row " << i;
     worst_row = std::max(worst_row, std::abs(1 - sum));
   }
-  std::printf("saddle box at %g: worst error %.3g, least estimate/error %.3g, worst raw row %.3g\n", tol,
-              worst_error, least_ratio, worst_row);
+  std::printf("saddle box h = %g at %g: worst error %.3g, least estimate/error %.3g, worst raw row %.3g\n", c,
+              tol, worst_error, least_ratio, worst_row);
 }
 
-INSTANTIATE_TEST_SUITE_P(Tolerances, SaddleBox, ::testing::Values(1e-4, 1e-6, 1e-8), [](const auto& info) {
-  return info.param == 1e-4 ? "tol1e4" : info.param == 1e-6 ? "tol1e6" : "tol1e8";
-});
+// h = 1 at three tolerances; h = 0.5, where the hidden part of the walls
+// x1 and y1 ends inside a triangle of each (two orders of the outer rule
+// had agreed to 8e-10 there, 5.1e-7 off), at 1e-6.
+INSTANTIATE_TEST_SUITE_P(Saddles, SaddleBox,
+                         ::testing::Values(BoxCase{1, 1e-4}, BoxCase{1, 1e-6}, BoxCase{1, 1e-8}, BoxCase{0.5, 1e-6}),
+                         [](const auto& info) {
+                           const BoxCase& b = info.param;
+                           return std::string(b.c == 1 ? "h1" : "h05") +
+                                  (b.tol == 1e-4 ? "_tol1e4" : b.tol == 1e-6 ? "_tol1e6" : "_tol1e8");
+                         });
 
 }  // namespace
 }  // namespace vfs
