@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,8 @@ void factor(const ViewFactorResult& r, const Entry& e, double& f, double& estima
 struct BoxCase {
   double c, tol;
 };
+
+void PrintTo(const BoxCase& b, std::ostream* os) { *os << "h = " << b.c << ", tol " << b.tol; }
 
 class SaddleBox : public ::testing::TestWithParam<BoxCase> {};
 
