@@ -11,6 +11,7 @@
 #include "solver/gauss_legendre.h"
 #include "solver/generator_contact.h"
 #include "solver/kernel.h"
+#include "solver/min_sinusoid.h"
 #include "solver/nearest_parameters.h"
 #include "solver/point_set.h"
 #include "solver/point_to_region.h"
@@ -176,6 +177,11 @@ double pair_at_order(const Region& a, const Region& b, const Plan& plan, int ord
 // corners of its parameter box (rectangles, triangles, planar quads).
 bool is_polygon(const Region& r) { return r.planar && r.hull_size == 4; }
 
+Polygon4 polygon_of(const Region& r) {
+  // hull holds (u0,v0), (u0,v1), (u1,v0), (u1,v1): reorder around the boundary.
+  return {{r.hull[0], r.hull[2], r.hull[3], r.hull[1]}, r.cone.axis.normalized()};
+}
+
 // A region of a non-planar bilinear quad (a saddle).
 bool is_twisted_quad(const Region& r) { return !r.planar && r.shape->bilinear_map() != nullptr; }
 
@@ -186,7 +192,7 @@ bool is_twisted_quad(const Region& r) { return !r.planar && r.shape->bilinear_ma
 // a bilinear map (n = x_s × x_t is affine, and n · x_s t, n · x_t s and
 // the s² t, s t² terms cancel), so their sign over a box is read exactly
 // at its corners. Across such a curve the outer integrand has a kink.
-bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
+bool twisted_view_kinked(const Region& cell, const Polygon4& poly) {
   const double eps = 1e-12 * (cell.radius + (cell.center - poly.v[0]).norm());
   double lo[5], hi[5];
   std::fill(lo, lo + 5, 1e300), std::fill(hi, hi + 5, -1e300);
@@ -204,10 +210,79 @@ bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
   return false;
 }
 
-Polygon4 polygon_of(const Region& r) {
-  // hull holds (u0,v0), (u0,v1), (u1,v0), (u1,v1): reorder around the boundary.
-  return {{r.hull[0], r.hull[2], r.hull[3], r.hull[1]}, r.cone.axis.normalized()};
+// A region of the outside of a cylinder (front outward).
+bool is_cylinder_outside(const Region& r) {
+  const ConvexBody body = r.shape->enclosing_body();
+  return body.kind == ConvexBody::Kind::cone && body.slope == 0 && r.sign * body.outward_sign > 0;
 }
+
+// The same for a cell of a cylinder (u the height, v the angle φ): its
+// tangent plane is one along each generator, so n · (v − x) at a fixed
+// height is exactly A cos φ + B sin φ + C (fitted from three angles) and
+// its sign over the cell follows from the sinusoid's extremes; the
+// polygon's plane is crossed where the cell's extent along its normal
+// straddles it.
+bool cylinder_view_kinked(const Region& cell, const Polygon4& poly) {
+  // Fitted at three angles a third of a turn apart (the form holds for every
+  // φ, and so the fit stays well conditioned however thin the cell).
+  const double p0 = cell.box.v0, p1 = cell.box.v1, h = cell.box.u0;
+  SurfacePoint sp[3];
+  const double phis[3] = {0.0, 2 * std::numbers::pi / 3, 4 * std::numbers::pi / 3};
+  for (int i = 0; i < 3; ++i) sp[i] = cell.shape->eval(h, phis[i]);
+  const double reach = cell.radius + (cell.center - poly.v[0]).norm();
+  const double eps = 1e-12 * reach * sp[0].xu.cross(sp[0].xv).norm();  // f is |n| times a length
+  for (int k = 0; k < 4; ++k) {
+    double f[3];
+    for (int i = 0; i < 3; ++i) f[i] = sp[i].xu.cross(sp[i].xv).dot(poly.v[k] - sp[i].x);
+    // f(φ_i) = A cos φ_i + B sin φ_i + C at those angles: C the mean,
+    // (A, B) = (2/3) Σ f_i (cos φ_i, sin φ_i).
+    double c[3] = {0, 0, (f[0] + f[1] + f[2]) / 3};
+    for (int i = 0; i < 3; ++i) c[0] += 2.0 / 3 * f[i] * std::cos(phis[i]), c[1] += 2.0 / 3 * f[i] * std::sin(phis[i]);
+    const double lo = c[2] + min_sinusoid(c[0], c[1], p0, p1), hi = c[2] - min_sinusoid(-c[0], -c[1], p0, p1);
+    if (lo < -eps && hi > eps) return true;
+  }
+  const auto [lo, hi] = cell.shape->extent(poly.normal, cell.box);
+  const double at = poly.normal.dot(poly.v[0]), tiny = 1e-12 * reach;
+  return lo - at < -tiny && hi - at > tiny;
+}
+
+// Whether the view of `poly` from the points of a curved cell changes
+// shape inside the cell (a kink in the outer integrand), where that is
+// known exactly: twisted quads and cylinders.
+bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
+  return is_cylinder_outside(cell) ? cylinder_view_kinked(cell, poly) : twisted_view_kinked(cell, poly);
+}
+
+// A polygon reaching into the cylinder of a cylinder region seen from
+// outside (the infinite one): its points inside see the region's back, so
+// the facing part is empty there and the outer integrand over the polygon
+// jumps across the cylinder's trace (a tube standing on a plate: the rim
+// circle through the plate's cells), which no split of the polygon's cells
+// resolves. The other way round — the cylinder outer, the polygon clipped
+// by each point's tangent plane — the kinks lie along generators
+// (cylinder_view_kinked). Taken where the polygon comes within the
+// trace's largest radius, R / |cos| of the axis against the polygon's
+// normal, of the point where the axis pierces its plane.
+bool polygon_reaches_into_cylinder(const Region& cyl, const Region& poly_region) {
+  if (!is_cylinder_outside(cyl) || !is_polygon(poly_region)) return false;
+  const ConvexBody body = cyl.shape->enclosing_body();
+  const Polygon4 poly = polygon_of(poly_region);
+  const double along = std::abs(body.axis.dot(poly.normal));
+  if (along < 1e-9) return false;  // a pipe lying along the plane: the facing part is a φ interval
+  const Vec3 x = body.center + body.axis * (poly.normal.dot(poly.v[0] - body.center) / body.axis.dot(poly.normal));
+  bool left = false, right = false;  // x against each edge, whatever the polygon's orientation
+  double nearest = 1e300;
+  for (int k = 0; k < 4; ++k) {
+    const Vec3& a = poly.v[k];
+    const Vec3& b = poly.v[(k + 1) % 4];
+    const double side = (b - a).cross(x - a).dot(poly.normal);
+    left = left || side > 0, right = right || side < 0;
+    const double t = (b - a).squaredNorm() > 0 ? std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0) : 0.0;
+    nearest = std::min(nearest, (a + t * (b - a) - x).norm());
+  }
+  return !(left && right) || nearest < body.radius / along;
+}
+
 
 
 double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, int64_t& evals,
@@ -910,6 +985,8 @@ struct Recursion {
         // One side in front of every tangent plane of the other, which
         // faces back along generators (a cylinder seen from outside):
         // exact over the facing part.
+        if (polygon_reaches_into_cylinder(a, b)) return void(run_exact(a, b, polygon_of(b), budget, 0));
+        if (polygon_reaches_into_cylinder(b, a)) return void(run_exact(b, a, polygon_of(a), budget, 0));
         if (ab && facing_part_is_phi_interval(b)) return void(run_contour(a, b, Inner::facing_part, budget, 0));
         if (ba && facing_part_is_phi_interval(a)) return void(run_contour(b, a, Inner::facing_part, budget, 0));
         // A whole sphere partly behind the other side's tangent planes

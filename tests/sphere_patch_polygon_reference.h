@@ -95,4 +95,23 @@ inline long double sphere_patch_to_polygon(const LDv& c, long double R, const LD
   return adaptive_gk15(over_phi, t0, t1, tol * area) / area;
 }
 
+// The same for a patch h ∈ [h0, h1], φ ∈ [p0, p1] of the outside of the
+// cylinder c + h e3 + R (cos φ e1 + sin φ e2) (a tube standing on a plate:
+// each point sees the plate clipped by its vertical tangent plane).
+inline long double cylinder_patch_to_polygon(const LDv& c, long double R, const LDv& e1, const LDv& e2,
+                                             const LDv& e3, long double h0, long double h1, long double p0,
+                                             long double p1, const std::vector<LDv>& poly, long double tol) {
+  const long double area = R * (p1 - p0) * (h1 - h0);
+  const auto over_phi = [&](long double h) {
+    const auto f = [&](long double p) {
+      LDv n, x;
+      for (int k = 0; k < 3; ++k) n[k] = std::cos(p) * e1[k] + std::sin(p) * e2[k];
+      for (int k = 0; k < 3; ++k) x[k] = c[k] + h * e3[k] + R * n[k];
+      return point_to_clipped_polygon(x, n, poly);
+    };
+    return R * adaptive_gk15(f, p0, p1, tol * area / ((h1 - h0) * R));
+  };
+  return adaptive_gk15(over_phi, h0, h1, tol * area) / area;
+}
+
 }  // namespace vfs::reference
