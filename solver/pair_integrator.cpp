@@ -210,22 +210,24 @@ bool twisted_view_kinked(const Region& cell, const Polygon4& poly) {
   return false;
 }
 
-// A region of the outside of a cylinder (front outward).
-bool is_cylinder_outside(const Region& r) {
+// A region of the outside of a cylinder or cone (front outward).
+bool is_cone_outside(const Region& r) {
   const ConvexBody body = r.shape->enclosing_body();
-  return body.kind == ConvexBody::Kind::cone && body.slope == 0 && r.sign * body.outward_sign > 0;
+  return body.kind == ConvexBody::Kind::cone && r.sign * body.outward_sign > 0;
 }
 
-// The same for a cell of a cylinder (u the height, v the angle φ): its
-// tangent plane is one along each generator, so n · (v − x) at a fixed
-// height is exactly A cos φ + B sin φ + C (fitted from three angles) and
+// The same for a cell of a cylinder or cone (u the height, v the angle φ):
+// its tangent plane is one along each generator, so n · (v − x) at a fixed
+// height is exactly A cos φ + B sin φ + C (fitted from three angles; for a
+// cone (r̂ − k a) · (v − c − h a − ρ(h) r̂) = r̂ · (v − c) − k a · (v − c) − r0) and
 // its sign over the cell follows from the sinusoid's extremes; the
 // polygon's plane is crossed where the cell's extent along its normal
 // straddles it.
-bool cylinder_view_kinked(const Region& cell, const Polygon4& poly) {
+bool cone_view_kinked(const Region& cell, const Polygon4& poly) {
   // Fitted at three angles a third of a turn apart (the form holds for every
-  // φ, and so the fit stays well conditioned however thin the cell).
-  const double p0 = cell.box.v0, p1 = cell.box.v1, h = cell.box.u0;
+  // φ, and so the fit stays well conditioned however thin the cell), at
+  // the cell's middle height (never a cone's apex, where n vanishes).
+  const double p0 = cell.box.v0, p1 = cell.box.v1, h = 0.5 * (cell.box.u0 + cell.box.u1);
   SurfacePoint sp[3];
   const double phis[3] = {0.0, 2 * std::numbers::pi / 3, 4 * std::numbers::pi / 3};
   for (int i = 0; i < 3; ++i) sp[i] = cell.shape->eval(h, phis[i]);
@@ -248,28 +250,33 @@ bool cylinder_view_kinked(const Region& cell, const Polygon4& poly) {
 
 // Whether the view of `poly` from the points of a curved cell changes
 // shape inside the cell (a kink in the outer integrand), where that is
-// known exactly: twisted quads and cylinders.
+// known exactly: twisted quads, cylinders and cones.
 bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
-  return is_cylinder_outside(cell) ? cylinder_view_kinked(cell, poly) : twisted_view_kinked(cell, poly);
+  return is_cone_outside(cell) ? cone_view_kinked(cell, poly) : twisted_view_kinked(cell, poly);
 }
 
-// A polygon reaching into the cylinder of a cylinder region seen from
+// A polygon reaching into the body of a cylinder or cone region seen from
 // outside (the infinite one): its points inside see the region's back, so
 // the facing part is empty there and the outer integrand over the polygon
-// jumps across the cylinder's trace (a tube standing on a plate: the rim
-// circle through the plate's cells), which no split of the polygon's cells
-// resolves. The other way round — the cylinder outer, the polygon clipped
-// by each point's tangent plane — the kinks lie along generators
-// (cylinder_view_kinked). Taken where the polygon comes within the
-// trace's largest radius, R / |cos| of the axis against the polygon's
-// normal, of the point where the axis pierces its plane.
-bool polygon_reaches_into_cylinder(const Region& cyl, const Region& poly_region) {
-  if (!is_cylinder_outside(cyl) || !is_polygon(poly_region)) return false;
-  const ConvexBody body = cyl.shape->enclosing_body();
+// jumps across the body's trace (a tube or a frustum standing on a plate:
+// the rim circle through the plate's cells), which no split of the
+// polygon's cells resolves. The other way round — the curved side outer,
+// the polygon clipped by each point's tangent plane — the kinks lie along
+// generators (cone_view_kinked). Taken where the polygon comes within the
+// trace's largest radius of the point where the axis pierces its plane:
+// R / |cos| of the axis against the polygon's normal for a cylinder; for a
+// cone only with the axis along the normal (a circle: a cone lying on a
+// plate keeps its contour path).
+bool polygon_reaches_into_cone(const Region& body_region, const Region& poly_region) {
+  if (!is_cone_outside(body_region) || !is_polygon(poly_region)) return false;
+  const ConvexBody body = body_region.shape->enclosing_body();
   const Polygon4 poly = polygon_of(poly_region);
-  const double along = std::abs(body.axis.dot(poly.normal));
-  if (along < 1e-9) return false;  // a pipe lying along the plane: the facing part is a φ interval
-  const Vec3 x = body.center + body.axis * (poly.normal.dot(poly.v[0] - body.center) / body.axis.dot(poly.normal));
+  const double cosine = body.axis.dot(poly.normal), along = std::abs(cosine);
+  if (along < 1e-9 || (body.slope != 0 && along < 1 - 1e-9)) return false;
+  const double t = poly.normal.dot(poly.v[0] - body.center) / cosine;  // the pierce point's height
+  const Vec3 x = body.center + body.axis * t;
+  const double reach = body.radius_at(t) / along;
+  if (!(reach > 0)) return false;
   bool left = false, right = false;  // x against each edge, whatever the polygon's orientation
   double nearest = 1e300;
   for (int k = 0; k < 4; ++k) {
@@ -277,10 +284,10 @@ bool polygon_reaches_into_cylinder(const Region& cyl, const Region& poly_region)
     const Vec3& b = poly.v[(k + 1) % 4];
     const double side = (b - a).cross(x - a).dot(poly.normal);
     left = left || side > 0, right = right || side < 0;
-    const double t = (b - a).squaredNorm() > 0 ? std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0) : 0.0;
-    nearest = std::min(nearest, (a + t * (b - a) - x).norm());
+    const double s = (b - a).squaredNorm() > 0 ? std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0) : 0.0;
+    nearest = std::min(nearest, (a + s * (b - a) - x).norm());
   }
-  return !(left && right) || nearest < body.radius / along;
+  return !(left && right) || nearest < reach;
 }
 
 
@@ -985,8 +992,8 @@ struct Recursion {
         // One side in front of every tangent plane of the other, which
         // faces back along generators (a cylinder seen from outside):
         // exact over the facing part.
-        if (polygon_reaches_into_cylinder(a, b)) return void(run_exact(a, b, polygon_of(b), budget, 0));
-        if (polygon_reaches_into_cylinder(b, a)) return void(run_exact(b, a, polygon_of(a), budget, 0));
+        if (polygon_reaches_into_cone(a, b)) return void(run_exact(a, b, polygon_of(b), budget, 0));
+        if (polygon_reaches_into_cone(b, a)) return void(run_exact(b, a, polygon_of(a), budget, 0));
         if (ab && facing_part_is_phi_interval(b)) return void(run_contour(a, b, Inner::facing_part, budget, 0));
         if (ba && facing_part_is_phi_interval(a)) return void(run_contour(b, a, Inner::facing_part, budget, 0));
         // A whole sphere partly behind the other side's tangent planes

@@ -96,20 +96,27 @@ inline long double sphere_patch_to_polygon(const LDv& c, long double R, const LD
 }
 
 // The same for a patch h ∈ [h0, h1], φ ∈ [p0, p1] of the outside of the
-// cylinder c + h e3 + R (cos φ e1 + sin φ e2) (a tube standing on a plate:
-// each point sees the plate clipped by its vertical tangent plane).
-inline long double cylinder_patch_to_polygon(const LDv& c, long double R, const LDv& e1, const LDv& e2,
-                                             const LDv& e3, long double h0, long double h1, long double p0,
-                                             long double p1, const std::vector<LDv>& poly, long double tol) {
-  const long double area = R * (p1 - p0) * (h1 - h0);
+// cone c + h e3 + ρ(h) (cos φ e1 + sin φ e2), ρ = r0 + k h (k = 0: a
+// cylinder): a tube or a frustum standing on a plate, each point seeing the
+// plate clipped by its tangent plane; unit normal (r̂ − k e3) / √(1 + k²),
+// area element ρ √(1 + k²).
+inline long double cone_patch_to_polygon(const LDv& c, long double r0, long double k, const LDv& e1, const LDv& e2,
+                                         const LDv& e3, long double h0, long double h1, long double p0,
+                                         long double p1, const std::vector<LDv>& poly, long double tol) {
+  const long double w = std::sqrt(1 + k * k);
+  const long double area = (p1 - p0) * w * (r0 * (h1 - h0) + k * (h1 * h1 - h0 * h0) / 2);
   const auto over_phi = [&](long double h) {
+    const long double rho = r0 + k * h;
     const auto f = [&](long double p) {
       LDv n, x;
-      for (int k = 0; k < 3; ++k) n[k] = std::cos(p) * e1[k] + std::sin(p) * e2[k];
-      for (int k = 0; k < 3; ++k) x[k] = c[k] + h * e3[k] + R * n[k];
+      for (int j = 0; j < 3; ++j) {
+        const long double radial = std::cos(p) * e1[j] + std::sin(p) * e2[j];
+        x[j] = c[j] + h * e3[j] + rho * radial;
+        n[j] = (radial - k * e3[j]) / w;
+      }
       return point_to_clipped_polygon(x, n, poly);
     };
-    return R * adaptive_gk15(f, p0, p1, tol * area / ((h1 - h0) * R));
+    return rho * w * adaptive_gk15(f, p0, p1, tol * area / ((h1 - h0) * rho * w));
   };
   return adaptive_gk15(over_phi, h0, h1, tol * area) / area;
 }

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 #include <string>
 #include <utility>
 
@@ -597,48 +596,52 @@ void expect_pipe_over_tilted_plate(LD gap, double tol) {
 TEST_P(HardPairs, PipeAtGap1e3OverATiltedPlate) { expect_pipe_over_tilted_plate(1e-3L, GetParam()); }
 TEST_P(HardPairs, PipeLyingOnATiltedPlate) { expect_pipe_over_tilted_plate(0, GetParam()); }
 
-// An open tube (radius 0.6, height 1, axis at (0.1, 0.2)) standing on the
-// plate [−2, 2]², at height 1.1 or turned: the plate's points inside the rim
-// see the tube's back, so over the plate the view jumps across the rim
-// circle; the tube is integrated outer instead (docs/accuracy.md, "A tube
-// standing on a plate"). Before: uncertified, estimates 0.14, 5–70 s.
-// Every entry both ways and both surface factors against the long-double
-// reference (tests/sphere_patch_polygon_reference.h).
-void expect_tube_on_plate(bool turned, int nh, int nf, double tol) {
+// An open tube (radius 0.6, height 1) or a frustum (radii 0.8 → 0.4)
+// standing on the plate [−2, 2]², its axis at (0.1, 0.2), at height 1.1 or
+// turned: the plate's points inside the rim see the body's back, so over
+// the plate the view jumps across the rim circle; the body is integrated
+// outer instead (docs/accuracy.md, "A tube standing on a plate"). Before:
+// uncertified, estimates 0.12–0.14, 5–70 s. Every entry both ways and both
+// surface factors against the long-double reference
+// (tests/sphere_patch_polygon_reference.h).
+void expect_body_standing_on_plate(bool turned, LD r0, LD r1, int nh, int nf, double tol) {
   const auto place = [&](LD x, LD y, LD z, bool point) {
     return turned ? tilted(x, y, z, point)
                   : "[" + num(x) + ", " + num(y) + ", " + num(z + (point ? 1.1L : 0)) + "]";
   };
-  const LD R = 0.6L, H = 1, cx = 0.1L, cy = 0.2L;
+  const LD H = 1, k = (r1 - r0) / H, cx = 0.1L, cy = 0.2L;
+  const std::string body = r0 == r1 ? "type: cylinder, radius: " + num(r0)
+                                    : "type: cone, base_radius: " + num(r0) + ", top_radius: " + num(r1);
   const ViewFactorResult r = solve(
       "surfaces:\n  - {name: plate, type: rectangle, origin: " + place(-2, -2, 0, true) + ", u: " +
           place(4, 0, 0, false) + ", v: " + place(0, 4, 0, false) + ", patches: [2, 2]}\n"
-          "  - {name: tube, type: cylinder, center: " + place(cx, cy, 0, true) + ", axis: " + place(0, 0, 1, false) +
-          ", ref: " + place(1, 0, 0, false) + ", radius: 0.6, height: 1, patches: " + grid(nh, nf) + "}\n",
+          "  - {name: body, " + body + ", center: " + place(cx, cy, 0, true) + ", axis: " + place(0, 0, 1, false) +
+          ", ref: " + place(1, 0, 0, false) + ", height: 1, patches: " + grid(nh, nf) + "}\n",
       tol);
   expect_sane(r);
-  const LD tube_area = 2 * kPi * R * H;
+  const LD w = std::sqrt(1 + k * k), body_area = 2 * kPi * w * (r0 + r1) / 2 * H;
   LD total = 0;
-  for (int a = 0; a < nh * nf; ++a) {  // tube patch a: height cell a % nh, φ cell a / nh (φ from +x)
+  for (int a = 0; a < nh * nf; ++a) {  // body patch a: height cell a % nh, φ cell a / nh (φ from +x)
     const LD h0 = H * (a % nh) / nh, h1 = H * (a % nh + 1) / nh;
     const LD p0 = 2 * kPi * (a / nh) / nf, p1 = 2 * kPi * (a / nh + 1) / nf;
-    const LD area_a = R * (p1 - p0) * (h1 - h0);
+    const LD area_a = (p1 - p0) * w * (r0 * (h1 - h0) + k * (h1 * h1 - h0 * h0) / 2);
     for (int b = 0; b < 4; ++b) {  // plate cell b: x cell b % 2, y cell b / 2
       const LD x0 = -2 + 2 * LD(b % 2), y0 = -2 + 2 * LD(b / 2);
       const std::vector<reference::LDv> cell{{x0, y0, 0}, {x0 + 2, y0, 0}, {x0 + 2, y0 + 2, 0}, {x0, y0 + 2, 0}};
-      const LD f = reference::cylinder_patch_to_polygon({cx, cy, 0}, R, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, h0, h1, p0,
-                                                        p1, cell, 1e-11L);
+      const LD f = reference::cone_patch_to_polygon({cx, cy, 0}, r0, k, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, h0, h1,
+                                                    p0, p1, cell, 1e-10L);
       const int64_t i = r.first_patch[1] + a, j = r.first_patch[0] + b;
       expect_entry(r, i, j, f, tol);
       expect_entry(r, j, i, f * area_a / 4, tol);
-      total += f * area_a / tube_area;
+      total += f * area_a / body_area;
     }
   }
   expect_surface(r, 1, 0, total, tol);
-  expect_surface(r, 0, 1, total * tube_area / 16, tol);
+  expect_surface(r, 0, 1, total * body_area / 16, tol);
 }
-TEST_P(HardPairs, TubeStandingOnAPlate) { expect_tube_on_plate(false, 1, 1, GetParam()); }
-TEST_P(HardPairs, TubeStandingOnATiltedPlate) { expect_tube_on_plate(true, 2, 3, GetParam()); }
+TEST_P(HardPairs, TubeStandingOnAPlate) { expect_body_standing_on_plate(false, 0.6L, 0.6L, 1, 1, GetParam()); }
+TEST_P(HardPairs, TubeStandingOnATiltedPlate) { expect_body_standing_on_plate(true, 0.6L, 0.6L, 2, 3, GetParam()); }
+TEST_P(HardPairs, FrustumStandingOnATiltedPlate) { expect_body_standing_on_plate(true, 0.8L, 0.4L, 2, 3, GetParam()); }
 
 // A cone frustum (radii 1 and 0.5, height 2) lying on the same plate along
 // a generator: axis (cos β, 0, sin β) with sin β = k/√(1 + k²), k = −1/4, so
