@@ -84,11 +84,13 @@ inline std::vector<double> arc_extreme_angles(const Frame& f, double lo, double 
   return phis;
 }
 
-// The same for one direction d only: the arc's extremes along d.
-inline std::vector<double> arc_extreme_angles_along(const Frame& f, const Vec3& d, double lo, double hi) {
-  std::vector<double> phis{lo, hi};
-  add_arc_peaks(f, d, lo, hi, phis);
-  return phis;
+// The same for one direction d only, without allocating (extent() runs
+// on every step of the pair recursion): f(φ) for the ends and the peaks.
+template <class F>
+void for_each_arc_extreme_along(const Frame& f, const Vec3& d, double lo, double hi, F&& fn) {
+  fn(lo), fn(hi);
+  const double a = d.dot(f.e1), b = d.dot(f.e2);
+  if (a != 0 || b != 0) for_each_half_turn(std::atan2(b, a), lo, hi, fn);
 }
 
 // The range of d · x over points found analytically, padded like BoxBuilder.

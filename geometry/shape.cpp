@@ -8,7 +8,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "geometry/detail.h"
@@ -114,23 +113,23 @@ bool Shape::inside(const ConvexBody& body, const ParamBox& box, double slack) co
 }
 
 std::pair<double, double> Shape::extent(const Vec3& dir, const ParamBox& box) const {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo, scale = 0;
-  const auto add = [&](const Vec3& x) {
-    lo = std::min(lo, dir.dot(x)), hi = std::max(hi, dir.dot(x)), scale = std::max(scale, x.norm());
-  };
+  detail::RangeBuilder rb;
   if (hull_is_corners()) {
     // An affine or bilinear map is linear along each parameter: its extremes
     // along any direction are at the corners (padded for the rounding of
     // points eval() computes between them).
+    double scale = 0;
     for (double u : {box.u0, box.u1})
-      for (double v : {box.v0, box.v1}) add(eval(u, v).x);
-    const double pad = 64.0 * std::numeric_limits<double>::epsilon() * scale * dir.norm();
-    return {lo - pad, hi + pad};
+      for (double v : {box.v0, box.v1}) {
+        const Vec3 x = eval(u, v).x;
+        rb.add(dir.dot(x)), scale = std::max(scale, x.norm());
+      }
+    return rb.finish(scale * dir.norm());
   }
   const Bounds b = bounds(box);
   for (int c = 0; c < 8; ++c)
-    add(Vec3((c & 1) ? b.hi.x() : b.lo.x(), (c & 2) ? b.hi.y() : b.lo.y(), (c & 4) ? b.hi.z() : b.lo.z()));
-  return {lo, hi};
+    rb.add(dir.dot(Vec3((c & 1) ? b.hi.x() : b.lo.x(), (c & 2) ? b.hi.y() : b.lo.y(), (c & 4) ? b.hi.z() : b.lo.z())));
+  return rb.finish(0);
 }
 
 std::pair<Vec3, double> Shape::bounding_ball(const ParamBox& box) const {

@@ -75,12 +75,12 @@ std::pair<double, double> Sphere::extent(const Vec3& dir, const ParamBox& box) c
   // B(φ) = d·e1 cos φ + d·e2 sin φ, a = d·axis.
   const double ta = box.u0, tb = box.u1, a = dir.dot(f_.axis);
   detail::RangeBuilder rb;
-  for (double p : detail::arc_extreme_angles_along(f_, dir, box.v0, box.v1)) {
-    std::vector<double> thetas{ta, tb};
+  detail::for_each_arc_extreme_along(f_, dir, box.v0, box.v1, [&](double p) {
+    const auto at = [&](double t) { rb.add(dir.dot(eval(t, p).x)); };
+    at(ta), at(tb);
     const double b = dir.dot(f_.e1) * std::cos(p) + dir.dot(f_.e2) * std::sin(p);
-    if (b != 0 || a != 0) detail::for_each_half_turn(std::atan2(b, a), ta, tb, [&](double t) { thetas.push_back(t); });
-    for (double t : thetas) rb.add(dir.dot(eval(t, p).x));
-  }
+    if (b != 0 || a != 0) detail::for_each_half_turn(std::atan2(b, a), ta, tb, at);
+  });
   return rb.finish(dir.norm() * (c_.norm() + R_));
 }
 

@@ -244,7 +244,7 @@ bool cone_view_kinked(const Region& cell, const Polygon4& poly) {
     if (lo < -eps && hi > eps) return true;
   }
   const auto [lo, hi] = cell.shape->extent(poly.normal, cell.box);
-  const double at = poly.normal.dot(poly.v[0]), tiny = 1e-12 * reach;
+  const double at = poly.normal.dot(poly.v[0]), tiny = 1e-12 * reach + 1e-13 * cell.center.norm();
   return lo - at < -tiny && hi - at > tiny;
 }
 
@@ -252,7 +252,9 @@ bool cone_view_kinked(const Region& cell, const Polygon4& poly) {
 // shape inside the cell (a kink in the outer integrand), where that is
 // known exactly: twisted quads, cylinders and cones.
 bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
-  return is_cone_outside(cell) ? cone_view_kinked(cell, poly) : twisted_view_kinked(cell, poly);
+  if (is_cone_outside(cell)) return cone_view_kinked(cell, poly);
+  if (is_twisted_quad(cell)) return twisted_view_kinked(cell, poly);
+  return true;  // not located: assume a kink (a third order, widened)
 }
 
 // A polygon reaching into the body of a cylinder or cone region seen from
@@ -284,8 +286,7 @@ bool polygon_reaches_into_cone(const Region& body_region, const Region& poly_reg
     const Vec3& b = poly.v[(k + 1) % 4];
     const double side = (b - a).cross(x - a).dot(poly.normal);
     left = left || side > 0, right = right || side < 0;
-    const double s = (b - a).squaredNorm() > 0 ? std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0) : 0.0;
-    nearest = std::min(nearest, (a + s * (b - a) - x).norm());
+    nearest = std::min(nearest, segment_distance(a, b, x, x));
   }
   return !(left && right) || nearest < reach;
 }
@@ -669,14 +670,15 @@ struct Recursion {
       work += kExactCost * e.evaluations;
       e.value = hi;
       e.error = std::abs(hi - lo);
-      // A twisted quad's cell crossed by a kink curve: two orders can agree
-      // by accident, three hardly; widen the larger difference.
+      // A curved outer cell (twisted quad, cylinder or cone) crossed by a
+      // kink curve: two orders can agree by accident, three hardly; widen
+      // the larger difference.
       if (!outer.planar && polygon_view_kinked(outer, poly)) {
         const double higher = exact_inner_pair(outer, poly, n + 4, e.evaluations);
         e.error = kKinkSafety * std::max(e.error, std::abs(higher - hi));
         e.value = higher;
       }
-      // A twisted quad's cell on the contact: the dihedral angle turns along
+      // A curved outer cell on the contact: the dihedral angle turns along
       // it, and graded cells converge algebraically there (a saddle's corner
       // patch on two walls at 1e-8: error 2.14e-11, estimate 2.17e-11).
       // Widen as for a kink (DESIGN.md §1).
@@ -989,11 +991,15 @@ struct Recursion {
         // A whole sphere in front of every tangent plane of the other side.
         if (ab && is_whole_sphere_outside(b)) return void(run_contour(a, b, Inner::whole_sphere, budget, 0));
         if (ba && is_whole_sphere_outside(a)) return void(run_contour(b, a, Inner::whole_sphere, budget, 0));
+        // A polygon reaching into a cylinder's or cone's body (a tube
+        // standing on a plate): the curved side outer, the polygon clipped
+        // by each of its points' tangent planes (before the next path, whose
+        // facing part vanishes across the body's trace over the polygon).
+        if (polygon_reaches_into_cone(a, b)) return void(run_exact(a, b, polygon_of(b), budget, 0));
+        if (polygon_reaches_into_cone(b, a)) return void(run_exact(b, a, polygon_of(a), budget, 0));
         // One side in front of every tangent plane of the other, which
         // faces back along generators (a cylinder seen from outside):
         // exact over the facing part.
-        if (polygon_reaches_into_cone(a, b)) return void(run_exact(a, b, polygon_of(b), budget, 0));
-        if (polygon_reaches_into_cone(b, a)) return void(run_exact(b, a, polygon_of(a), budget, 0));
         if (ab && facing_part_is_phi_interval(b)) return void(run_contour(a, b, Inner::facing_part, budget, 0));
         if (ba && facing_part_is_phi_interval(a)) return void(run_contour(b, a, Inner::facing_part, budget, 0));
         // A whole sphere partly behind the other side's tangent planes

@@ -13,9 +13,10 @@ double angle_between(const Vec3& a, const Vec3& b) {
 }
 
 // The range of n_a · (x − p_a) over the points x of `b`, for a planar `a`
-// (n_a its front unit normal, p_a a point of its plane): exact for every
-// shape but the fallback (Shape::extent), where b's axis-aligned box would
-// reach far across the plane of a tilted patch.
+// (n_a its front unit normal, p_a a point of its plane): exact up to
+// rounding (Shape::extent; only a curved shape without its own extent
+// falls back to its box's corners), where b's axis-aligned box would reach
+// far across the plane of a tilted patch.
 std::pair<double, double> plane_offsets(const Region& a, const Region& b) {
   const Vec3 n = a.cone.axis.normalized();
   const auto [lo, hi] = b.shape->extent(n, b.box);
@@ -32,7 +33,7 @@ std::pair<double, double> plane_offsets(const Region& a, const Region& b) {
 double off_plane_lower_bound(const Region& a, const Region& b) {
   if (!a.planar) return 0.0;
   const auto [lo, hi] = plane_offsets(a, b);
-  const double slack = 1e-12 * (a.anchor.norm() + b.center.norm() + b.radius);
+  const double slack = 1e-12 * (a.anchor.norm() + a.radius + b.center.norm() + b.radius);
   return std::max(lo, -hi) - slack;
 }
 
@@ -120,7 +121,10 @@ Facing side_facing(const Region& a, const Region& b) {
   if (a.planar) {
     // Exact: which side of a's plane b lies on.
     const auto [lo, hi] = plane_offsets(a, b);
-    const double eps = 1e-12 * (a.radius + b.radius + (a.center - b.center).norm());
+    // Tolerance: the sizes, and extent()'s padding, which grows with where
+    // the regions sit (|x| · 64 ε).
+    const double eps = 1e-12 * (a.radius + b.radius + (a.center - b.center).norm()) +
+                       1e-13 * (a.anchor.norm() + b.center.norm() + b.radius);
     if (hi <= eps) return Facing::none;
     if (lo >= -eps) return Facing::all;
     return Facing::partial;
