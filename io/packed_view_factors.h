@@ -58,8 +58,10 @@ class PackedViewFactors {
   // as the in-place S → F pass it replaces (closure: v (d_i d_j) / A_i;
   // without: d = 1), so F is bit-identical to what that pass wrote.
   double from_exchange(int64_t i, int64_t j, double v) const {
-    return v == 0 ? v : v * (d_[size_t(i)] * d_[size_t(j)]) * inv_[size_t(i)];
+    return v == 0 ? v : scaled_exchange(i, j, v) * inv_[size_t(i)];
   }
+  // The stored S_ij = v after closure's scaling: v (d_i d_j).
+  double scaled_exchange(int64_t i, int64_t j, double v) const { return v * (d_[size_t(i)] * d_[size_t(j)]); }
 
  private:
   // Checks the sizes (and that S is there) and sets inv_.

@@ -81,7 +81,6 @@ RowSource DenseExchangeOf<T>::error_view_factors(const PackedViewFactors& F, dou
   // as multiplications by 1 / A_i (the writer forms N² of them).
   src.fill = [err = err_, n, F, widen](int64_t i0, int64_t i1, double* out) {
     const EstimateCode* e = err.get();
-    const std::vector<double>& d = F.scaling();
     if (widen == 0) {
       expand_packed_rows(n, i0, i1, out, e, [&](int64_t i, int64_t, int64_t k) {
         return decode_estimate(e[k]) * F.inverse_area(i);
@@ -91,7 +90,7 @@ RowSource DenseExchangeOf<T>::error_view_factors(const PackedViewFactors& F, dou
     F.with_upper([&](const auto* s) {
       expand_packed_rows(n, i0, i1, out, e, [&](int64_t i, int64_t j, int64_t k) {
         const double v = double(s[k]);
-        const double moved = widen * v * (d[size_t(i)] * d[size_t(j)]) + (v != 0 ? kStoredUnderflow : 0.0);
+        const double moved = widen * F.scaled_exchange(i, j, v) + (v != 0 ? kStoredUnderflow : 0.0);
         return (decode_estimate(e[k]) + moved) * F.inverse_area(i);
       });
     });
