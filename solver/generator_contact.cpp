@@ -17,8 +17,7 @@ GeneratorContact generator_contact(const Region& plane, const Region& conic) {
   const double k = body.slope;
   // The outward normal at angle φ is (r̂(φ) − k A)/√(1 + k²); the plane
   // touches where that is −n, so n·A = k/√(1 + k²) and r̂ = −n⊥/|n⊥|.
-  const double scale = conic.radius + plane.radius;
-  if (std::abs(n.dot(A) - k / std::sqrt(1 + k * k)) > 1e-12) return out;
+  if (std::abs(n.dot(A) - k / std::sqrt(1 + k * k)) > kLyingTolerance) return out;
   const Vec3 perp = n - n.dot(A) * A;
   if (!(perp.norm() > 1e-6)) return out;
   const Vec3 rhat = -perp.normalized();
@@ -34,11 +33,17 @@ GeneratorContact generator_contact(const Region& plane, const Region& conic) {
   phi -= period * std::floor((phi - conic.box.v0) / period);  // into [v0, v0 + 2π)
   const double slack = 1e-12 * period;
   if (!(phi <= conic.box.v1 + slack || phi >= conic.box.v0 + period - slack)) return out;
-  // Touching: the generator lies in the plane (it is parallel to it).
+  // Touching: the generator lies in the plane (it is parallel to it), along
+  // the whole surface: decided from its domain's ends, with a slack from
+  // where they sit, never from the cell (a pipe tilted by 9e-13 had been
+  // touching in its cells near one end and not in the others, which took
+  // the smooth path: 1.05e-8 off, estimate 1.8e-9).
   const auto at = [&](double h) { return Vec3(body.center + h * A + std::max(body.radius_at(h), 0.0) * rhat); };
+  const ParamBox whole = conic.shape->domain();
+  const Vec3 first = at(whole.u0), last = at(whole.u1);
+  const double gap = std::max(std::abs(n.dot(first - plane.anchor)), std::abs(n.dot(last - plane.anchor)));
+  if (gap > 1e-12 * (body.radius + first.norm() + last.norm())) return out;
   out.a = at(conic.box.u0), out.b = at(conic.box.u1);
-  const double gap = std::max(std::abs(n.dot(out.a - plane.anchor)), std::abs(n.dot(out.b - plane.anchor)));
-  if (gap > 1e-12 * scale) return out;
   const Vec3 along = out.b - out.a;
   if (!(along.norm() > 0)) return out;
   out.across = n.cross(along).normalized();

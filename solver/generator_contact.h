@@ -11,6 +11,11 @@
 
 namespace vfs {
 
+// How far n · axis may be from the tangent slope k/√(1 + k²) for a body to
+// count as lying on the plane (|n · axis| for a cylinder): one value for
+// every test that routes a lying body, so none falls between two paths.
+inline constexpr double kLyingTolerance = 1e-12;
+
 struct GeneratorContact {
   bool touching = false;
   Vec3 a = Vec3::Zero(), b = Vec3::Zero();  // the contact segment, over the conic region's heights

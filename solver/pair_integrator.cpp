@@ -243,9 +243,9 @@ bool cone_view_kinked(const Region& cell, const Polygon4& poly) {
     const double lo = c[2] + min_sinusoid(c[0], c[1], p0, p1), hi = c[2] - min_sinusoid(-c[0], -c[1], p0, p1);
     if (lo < -eps && hi > eps) return true;
   }
-  const auto [lo, hi] = cell.shape->extent(poly.normal, cell.box);
-  const double at = poly.normal.dot(poly.v[0]), tiny = 1e-12 * reach + 1e-13 * cell.center.norm();
-  return lo - at < -tiny && hi - at > tiny;
+  const auto [lo, hi] = plane_offsets(poly.normal, poly.v[0], cell);
+  const double tiny = 1e-12 * reach + 1e-13 * cell.center.norm();
+  return lo < -tiny && hi > tiny;
 }
 
 // Whether the view of `poly` from the points of a curved cell changes
@@ -268,13 +268,14 @@ bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
 // trace's largest radius of the point where the axis pierces its plane:
 // R / |cos| of the axis against the polygon's normal for a cylinder; for a
 // cone only with the axis along the normal (a circle: a cone lying on a
-// plate keeps its contour path).
+// plate keeps its contour path, and so does a cylinder whose axis is
+// parallel to the plane within kLyingTolerance, as generator_contact has it).
 bool polygon_reaches_into_cone(const Region& body_region, const Region& poly_region) {
   if (!is_cone_outside(body_region) || !is_polygon(poly_region)) return false;
   const ConvexBody body = body_region.shape->enclosing_body();
   const Polygon4 poly = polygon_of(poly_region);
   const double cosine = body.axis.dot(poly.normal), along = std::abs(cosine);
-  if (along < 1e-9 || (body.slope != 0 && along < 1 - 1e-9)) return false;
+  if (along <= kLyingTolerance || (body.slope != 0 && along < 1 - 1e-9)) return false;
   const double t = poly.normal.dot(poly.v[0] - body.center) / cosine;  // the pierce point's height
   const Vec3 x = body.center + body.axis * t;
   const double reach = body.radius_at(t) / along;

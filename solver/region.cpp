@@ -12,16 +12,9 @@ double angle_between(const Vec3& a, const Vec3& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-// The range of n_a · (x − p_a) over the points x of `b`, for a planar `a`
-// (n_a its front unit normal, p_a a point of its plane): exact up to
-// rounding (Shape::extent; only a curved shape without its own extent
-// falls back to its box's corners), where b's axis-aligned box would reach
-// far across the plane of a tilted patch.
+// plane_offsets for a planar `a`: its front unit normal and a point of it.
 std::pair<double, double> plane_offsets(const Region& a, const Region& b) {
-  const Vec3 n = a.cone.axis.normalized();
-  const auto [lo, hi] = b.shape->extent(n, b.box);
-  const double at = n.dot(a.anchor);
-  return {lo - at, hi - at};
+  return plane_offsets(a.cone.axis.normalized(), a.anchor, b);
 }
 
 // How far every point of `b` lies from the plane of a planar `a`, at least
@@ -38,6 +31,12 @@ double off_plane_lower_bound(const Region& a, const Region& b) {
 }
 
 }  // namespace
+
+std::pair<double, double> plane_offsets(const Vec3& n, const Vec3& p, const Region& b) {
+  const auto [lo, hi] = b.shape->extent(n, b.box);
+  const double at = n.dot(p);
+  return {lo - at, hi - at};
+}
 
 Region make_region(const Shape& shape, double sign, const ParamBox& box) {
   Region r;

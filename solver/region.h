@@ -2,6 +2,7 @@
 // A region of one shape piece — a patch or a part of one during adaptive
 // subdivision — with the cheap, conservative bounds that classify pairs.
 #include <array>
+#include <utility>
 
 #include "geometry/shape.h"
 
@@ -32,6 +33,11 @@ void split_region(const Region& r, Region& first, Region& second);
 
 // A lower bound of the distance between any point of `a` and any of `b`.
 double distance_lower_bound(const Region& a, const Region& b);
+
+// The range of n · (x − p) over the points x of `b` (n a unit normal, p a
+// point of its plane): exact up to rounding (Shape::extent), where b's
+// axis-aligned box would reach far across the plane of a tilted patch.
+std::pair<double, double> plane_offsets(const Vec3& n, const Vec3& p, const Region& b);
 
 // The smallest distance between points of 6 × 6 samples of each region:
 // an estimate (from above) of the true distance, for choosing orders where

@@ -596,6 +596,31 @@ void expect_pipe_over_tilted_plate(LD gap, double tol) {
 TEST_P(HardPairs, PipeAtGap1e3OverATiltedPlate) { expect_pipe_over_tilted_plate(1e-3L, GetParam()); }
 TEST_P(HardPairs, PipeLyingOnATiltedPlate) { expect_pipe_over_tilted_plate(0, GetParam()); }
 
+// A pipe (radius 0.5, x ∈ [−1, 1], axis at y = 0.3) on the plate [−2, 2]²,
+// its axis raised by `tilt` (its far end's bottom 2 · tilt above the plate):
+// at 9e-13 the contact had been decided cell by cell (touching near one
+// end, not near the other) and the entry was 1.05e-8 off with an estimate
+// of 1.8e-9 at 1e-8. One patch each, both entries against the long-double
+// reference of the tilted pipe (its points see the plate clipped by their
+// tangent planes), φ from the contact.
+void expect_pipe_almost_on_plate(LD tilt, double tol) {
+  using reference::LDv;
+  const LD m = std::sqrt(1 + tilt * tilt);
+  const LDv axis = {1 / m, 0, tilt / m}, down = {tilt / m, 0, -1 / m};  // down: from the axis to the contact
+  const ViewFactorResult r = solve(
+      "surfaces:\n  - {name: plate, type: rectangle, origin: [-2, -2, 0], u: [4, 0, 0], v: [0, 4, 0]}\n"
+      "  - {name: pipe, type: cylinder, center: [-1, 0.3, 0.5], axis: [1, 0, " + num(tilt) +
+          "], radius: 0.5, height: 2}\n",
+      tol);
+  expect_sane(r);
+  const std::vector<LDv> plate = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+  const LD f = reference::cone_patch_to_polygon({-1, 0.3L, 0.5L}, 0.5L, 0, down, reference::cross(axis, down), axis,
+                                                0, 2, 0, 2 * kPi, plate, 1e-13L);
+  expect_entry(r, 1, 0, f, tol);
+  expect_entry(r, 0, 1, f * (2 * kPi * 0.5L * 2) / 16, tol);
+}
+TEST_P(HardPairs, PipeTiltedBy9e13OnAPlate) { expect_pipe_almost_on_plate(9e-13L, GetParam()); }
+
 // An open tube (radius 0.6, height 1) or a frustum (radii 0.8 → 0.4)
 // standing on the plate [−2, 2]², its axis at (0.1, 0.2), at height 1.1 or
 // turned: the plate's points inside the rim see the body's back, so over
