@@ -8,23 +8,21 @@
 
 namespace vfs {
 
-GeneratorContact generator_contact(const Region& plane, const Region& conic) {
-  GeneratorContact out;
-  if (!plane.planar || !facing_part_is_phi_interval(conic)) return out;
-  const ConvexBody body = conic.shape->enclosing_body();
-  const Vec3 n = plane.cone.axis.normalized();  // the plane's front normal
+namespace {
+
+// The direction r̂ of the generator of a cylinder or cone region nearest a
+// plane of front normal n (where the outward normal is most against n:
+// r̂ = −n⊥/|n⊥|), when that generator lies in the region's φ range; the
+// zero vector otherwise (n along the axis: every generator alike).
+Vec3 lowest_generator(const Vec3& n, const Region& conic, const ConvexBody& body) {
   const Vec3& A = body.axis;
-  const double k = body.slope;
-  // The outward normal at angle φ is (r̂(φ) − k A)/√(1 + k²); the plane
-  // touches where that is −n, so n·A = k/√(1 + k²) and r̂ = −n⊥/|n⊥|.
-  if (std::abs(n.dot(A) - k / std::sqrt(1 + k * k)) > kLyingTolerance) return out;
   const Vec3 perp = n - n.dot(A) * A;
-  if (!(perp.norm() > 1e-6)) return out;
+  if (!(perp.norm() > 1e-6)) return Vec3::Zero();
   const Vec3 rhat = -perp.normalized();
-  // Is that generator inside the region's φ range? φ from the frame the
-  // shape measures it in (r̂(0) and r̂(π/2) by evaluation, off the axis).
+  // φ from the frame the shape measures it in (r̂(0) and r̂(π/2) by
+  // evaluation, off the axis).
   const double hm = 0.5 * (conic.box.u0 + conic.box.u1), rho = body.radius_at(hm);
-  if (!(rho > 0)) return out;
+  if (!(rho > 0)) return Vec3::Zero();
   const Vec3 base = body.center + hm * A;
   const Vec3 e1 = (conic.shape->eval(hm, 0).x - base) / rho;
   const Vec3 e2 = (conic.shape->eval(hm, 0.5 * std::numbers::pi).x - base) / rho;
@@ -32,22 +30,63 @@ GeneratorContact generator_contact(const Region& plane, const Region& conic) {
   double phi = std::atan2(rhat.dot(e2), rhat.dot(e1));
   phi -= period * std::floor((phi - conic.box.v0) / period);  // into [v0, v0 + 2π)
   const double slack = 1e-12 * period;
-  if (!(phi <= conic.box.v1 + slack || phi >= conic.box.v0 + period - slack)) return out;
+  if (!(phi <= conic.box.v1 + slack || phi >= conic.box.v0 + period - slack)) return Vec3::Zero();
+  return rhat;
+}
+
+// The point of that generator at height h.
+Vec3 generator_point(const ConvexBody& body, const Vec3& rhat, double h) {
+  return body.center + h * body.axis + std::max(body.radius_at(h), 0.0) * rhat;
+}
+
+}  // namespace
+
+GeneratorContact generator_contact(const Region& plane, const Region& conic) {
+  GeneratorContact out;
+  if (!plane.planar || !facing_part_is_phi_interval(conic)) return out;
+  const ConvexBody body = conic.shape->enclosing_body();
+  const Vec3 n = plane.cone.axis.normalized();  // the plane's front normal
+  const double k = body.slope;
+  // The outward normal at angle φ is (r̂(φ) − k A)/√(1 + k²); the plane
+  // touches where that is −n, so n·A = k/√(1 + k²) and r̂ = −n⊥/|n⊥|.
+  if (std::abs(n.dot(body.axis) - k / std::sqrt(1 + k * k)) > 1e-12) return out;
+  const Vec3 rhat = lowest_generator(n, conic, body);
+  if (rhat == Vec3::Zero()) return out;
   // Touching: the generator lies in the plane (it is parallel to it), along
   // the whole surface: decided from its domain's ends, with a slack from
   // where they sit, never from the cell (a pipe tilted by 9e-13 had been
   // touching in its cells near one end and not in the others, which took
   // the smooth path: 1.05e-8 off, estimate 1.8e-9).
-  const auto at = [&](double h) { return Vec3(body.center + h * A + std::max(body.radius_at(h), 0.0) * rhat); };
   const ParamBox whole = conic.shape->domain();
-  const Vec3 first = at(whole.u0), last = at(whole.u1);
+  const Vec3 first = generator_point(body, rhat, whole.u0), last = generator_point(body, rhat, whole.u1);
   const double gap = std::max(std::abs(n.dot(first - plane.anchor)), std::abs(n.dot(last - plane.anchor)));
   if (gap > 1e-12 * (body.radius + first.norm() + last.norm())) return out;
-  out.a = at(conic.box.u0), out.b = at(conic.box.u1);
+  out.a = generator_point(body, rhat, conic.box.u0), out.b = generator_point(body, rhat, conic.box.u1);
   const Vec3 along = out.b - out.a;
   if (!(along.norm() > 0)) return out;
   out.across = n.cross(along).normalized();
   out.touching = true;
+  return out;
+}
+
+RimFoot rim_foot(const Region& plane, const Region& conic) {
+  RimFoot out;
+  if (!plane.planar || !facing_part_is_phi_interval(conic)) return out;
+  const ConvexBody body = conic.shape->enclosing_body();
+  const Vec3 n = plane.cone.axis.normalized();
+  const Vec3 rhat = lowest_generator(n, conic, body);
+  if (rhat == Vec3::Zero()) return out;
+  // Along the generator n · x is linear in the height (ρ is): lowest at an end.
+  const Vec3 a = generator_point(body, rhat, conic.box.u0), b = generator_point(body, rhat, conic.box.u1);
+  const double ga = n.dot(a - plane.anchor), gb = n.dot(b - plane.anchor);
+  // Not a point where the generator is (nearly) level: lying or parallel.
+  if (!(std::abs(ga - gb) > 1e-9 * (a - b).norm())) return out;
+  out.foot = ga < gb ? a : b;
+  out.gap = std::min(ga, gb);
+  // Resting on the rim within rounding: touching (else cells would be split
+  // towards a gap of 1e-17 until the depth limit).
+  if (std::abs(out.gap) <= 1e-12 * (body.radius + out.foot.norm())) out.gap = 0;
+  out.known = true;
   return out;
 }
 

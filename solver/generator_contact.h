@@ -11,11 +11,6 @@
 
 namespace vfs {
 
-// How far n · axis may be from the tangent slope k/√(1 + k²) for a body to
-// count as lying on the plane (|n · axis| for a cylinder): one value for
-// every test that routes a lying body, so none falls between two paths.
-inline constexpr double kLyingTolerance = 1e-12;
-
 struct GeneratorContact {
   bool touching = false;
   Vec3 a = Vec3::Zero(), b = Vec3::Zero();  // the contact segment, over the conic region's heights
@@ -26,6 +21,18 @@ struct GeneratorContact {
 // `conic` (within its parameter box, edges included) that lies in the plane,
 // if the plane is tangent to the body there.
 GeneratorContact generator_contact(const Region& plane, const Region& conic);
+
+// Where a cylinder or cone region (outside) comes nearest a plane at one
+// point, an end of its lowest generator (a pipe tilted a little over a
+// plate rests, or nearly, on its rim there): that point and its height over
+// the plane (negative: below it). Not known where the lowest generator is
+// level (a lying or parallel pipe) or outside the region's φ range.
+struct RimFoot {
+  bool known = false;
+  double gap = 0;
+  Vec3 foot = Vec3::Zero();
+};
+RimFoot rim_foot(const Region& plane, const Region& conic);
 
 // Whether the segment a–b meets `box` (widened by `slack`).
 bool segment_meets_box(const Vec3& a, const Vec3& b, const Bounds& box, double slack);

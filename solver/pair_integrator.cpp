@@ -268,14 +268,24 @@ bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
 // trace's largest radius of the point where the axis pierces its plane:
 // R / |cos| of the axis against the polygon's normal for a cylinder; for a
 // cone only with the axis along the normal (a circle: a cone lying on a
-// plate keeps its contour path, and so does a cylinder whose axis is
-// parallel to the plane within kLyingTolerance, as generator_contact has it).
+// plate keeps its contour path, and so does a cylinder nearly lying on it,
+// below kNearlyLying).
+// |cos| of a cylinder's axis against a plate's normal below which the plate
+// stays outer (its contour path, the rim's foot split as for a sphere): a
+// pipe of radius 0.5 and length 2 resting on its rim, tilted by t: the
+// curved side outer went uncertified for 1e-10 ≤ t ≤ 3e-3 (its integrand
+// turns across a band of width ~t about the lowest generator), the plate
+// outer is certified from lying to t = 0.05 at 1e-6 and 1e-8 but had a
+// wrong estimate leaning at t = 3 (docs/accuracy.md, "A pipe tilted a
+// little"); both agree at 0.03 and 0.05.
+constexpr double kNearlyLying = 0.03;
+
 bool polygon_reaches_into_cone(const Region& body_region, const Region& poly_region) {
   if (!is_cone_outside(body_region) || !is_polygon(poly_region)) return false;
   const ConvexBody body = body_region.shape->enclosing_body();
   const Polygon4 poly = polygon_of(poly_region);
   const double cosine = body.axis.dot(poly.normal), along = std::abs(cosine);
-  if (along <= kLyingTolerance || (body.slope != 0 && along < 1 - 1e-9)) return false;
+  if (along < kNearlyLying || (body.slope != 0 && along < 1 - 1e-9)) return false;
   const double t = poly.normal.dot(poly.v[0] - body.center) / cosine;  // the pierce point's height
   const Vec3 x = body.center + body.axis * t;
   const double reach = body.radius_at(t) / along;
@@ -756,16 +766,26 @@ struct Recursion {
     int contact_corner = -1;      // the corner of the cell at a touching ball's contact
     bool clear_of_ball = false;  // the cell's gap to the ball at least a quarter of its size
     BallClearance clear;         // of a sphere piece's ball from the outer carrier
-    const auto to_foot = [&](const Region& c) {
-      return ((c.aabb.lo - clear.foot).cwiseMax(clear.foot - c.aabb.hi).cwiseMax(0.0)).norm();
+    const auto box_to = [](const Region& c, const Vec3& p) {
+      return ((c.aabb.lo - p).cwiseMax(p - c.aabb.hi).cwiseMax(0.0)).norm();
     };
+    const auto to_foot = [&](const Region& c) { return box_to(c, clear.foot); };
     if (kind == Inner::sphere_piece) {
       clear = ball_clearance(outer, inner.shape->enclosing_body());
+      clear_of_ball = clear.known && clear.gap >= 0.25 * std::max(outer.len_u, outer.len_v);
+    } else if (kind == Inner::facing_part && outer.planar) {
+      // A pipe tilted a little over a plate comes nearest it at one point of
+      // a rim, where the plate's integrand changes as near a sphere's foot
+      // (tilted by 1e-3, gap 2.5e-7: 4.8e-6 off at 1e-6, estimate 2.1e-7;
+      // resting on the rim, tilted by 2e-2: 2.6e-6 off, estimate 2.9e-7).
+      const RimFoot rim = rim_foot(outer, inner);
+      clear.known = rim.known, clear.gap = rim.gap, clear.foot = rim.foot;
+    }
+    if (clear.known) {
       const double g = clear.gap;
-      clear_of_ball = clear.known && g >= 0.25 * std::max(outer.len_u, outer.len_v);
       const Vec3 foot = clear.foot;
       const double off = to_foot(outer);
-      at_contact = clear.known && g <= 0 && off <= 1e-12 * (1 + foot.norm());
+      at_contact = g <= 0 && off <= 1e-12 * (1 + foot.norm());
       // There the outer integrand's limit depends on the direction from
       // the contact (F → F₀(direction) where the two bodies' curvatures
       // differ: a ball against a cylinder's side), which no tensor rule
@@ -782,7 +802,7 @@ struct Recursion {
             regular_at(*outer.shape, u, v) && split_at_parameters(outer, u, v, c1, c2))
           return run_halves(c1, c2, inner, kind, budget, depth);
       }
-      if (may_split && clear.known && g > 0 && std::max(outer.len_u, outer.len_v) > 4 * g && off < 4 * g) {
+      if (may_split && g > 0 && std::max(outer.len_u, outer.len_v) > 4 * g && off < 4 * g) {
         Region c1, c2;
         split_region(outer, c1, c2);
         if (to_foot(c1) < to_foot(c2)) std::swap(c1, c2);

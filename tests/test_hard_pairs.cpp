@@ -596,30 +596,39 @@ void expect_pipe_over_tilted_plate(LD gap, double tol) {
 TEST_P(HardPairs, PipeAtGap1e3OverATiltedPlate) { expect_pipe_over_tilted_plate(1e-3L, GetParam()); }
 TEST_P(HardPairs, PipeLyingOnATiltedPlate) { expect_pipe_over_tilted_plate(0, GetParam()); }
 
-// A pipe (radius 0.5, x ∈ [−1, 1], axis at y = 0.3) on the plate [−2, 2]²,
-// its axis raised by `tilt` (its far end's bottom 2 · tilt above the plate):
-// at 9e-13 the contact had been decided cell by cell (touching near one
-// end, not near the other) and the entry was 1.05e-8 off with an estimate
-// of 1.8e-9 at 1e-8. One patch each, both entries against the long-double
-// reference of the tilted pipe (its points see the plate clipped by their
-// tangent planes), φ from the contact.
-void expect_pipe_almost_on_plate(LD tilt, double tol) {
+// A pipe (radius 0.5, x ∈ [−1, 1], axis at y = 0.3) over the plate [−2, 2]²,
+// its axis rising by `tilt` from the height zc at x = −1. One patch each,
+// both entries against the long-double reference of the tilted pipe (its
+// points see the plate clipped by their tangent planes), φ from the lowest
+// generator. At zc = 0.5 and tilt 9e-13 the contact had been decided cell
+// by cell (touching near one end, not near the other): 1.05e-8 off with an
+// estimate of 1.8e-9 at 1e-8. At tilt 1e-3 (the rim 2.5e-7 above the
+// plate) and resting on the rim at tilt 2e-2: uncertified (estimates 0.35
+// and 0.01 at 1e-8), or 4.8e-6 and 2.6e-6 off with estimates of 2e-7 at
+// 1e-6 on the plate's path before the rim's foot was split towards.
+void expect_pipe_almost_on_plate(LD tilt, LD zc, double tol) {
   using reference::LDv;
   const LD m = std::sqrt(1 + tilt * tilt);
-  const LDv axis = {1 / m, 0, tilt / m}, down = {tilt / m, 0, -1 / m};  // down: from the axis to the contact
+  const LDv axis = {1 / m, 0, tilt / m}, down = {tilt / m, 0, -1 / m};  // down: from the axis to the lowest generator
   const ViewFactorResult r = solve(
       "surfaces:\n  - {name: plate, type: rectangle, origin: [-2, -2, 0], u: [4, 0, 0], v: [0, 4, 0]}\n"
-      "  - {name: pipe, type: cylinder, center: [-1, 0.3, 0.5], axis: [1, 0, " + num(tilt) +
+      "  - {name: pipe, type: cylinder, center: [-1, 0.3, " + num(zc) + "], axis: [1, 0, " + num(tilt) +
           "], radius: 0.5, height: 2}\n",
       tol);
   expect_sane(r);
   const std::vector<LDv> plate = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
-  const LD f = reference::cone_patch_to_polygon({-1, 0.3L, 0.5L}, 0.5L, 0, down, reference::cross(axis, down), axis,
-                                                0, 2, 0, 2 * kPi, plate, 1e-13L);
+  const LD f = reference::cone_patch_to_polygon({-1, 0.3L, zc}, 0.5L, 0, down, reference::cross(axis, down), axis, 0,
+                                                2, 0, 2 * kPi, plate, 1e-13L);
   expect_entry(r, 1, 0, f, tol);
   expect_entry(r, 0, 1, f * (2 * kPi * 0.5L * 2) / 16, tol);
+  EXPECT_LE(r.error_estimates(1, 0), tol) << "not certified";
 }
-TEST_P(HardPairs, PipeTiltedBy9e13OnAPlate) { expect_pipe_almost_on_plate(9e-13L, GetParam()); }
+TEST_P(HardPairs, PipeTiltedBy9e13OnAPlate) { expect_pipe_almost_on_plate(9e-13L, 0.5L, GetParam()); }
+TEST_P(HardPairs, PipeTiltedBy1e3OverAPlate) { expect_pipe_almost_on_plate(1e-3L, 0.5L, GetParam()); }
+TEST_P(HardPairs, PipeTiltedBy2e2RestingOnItsRim) {
+  // The rim's lowest point on the plate: zc = R cos(atan t).
+  expect_pipe_almost_on_plate(2e-2L, 0.5L / std::sqrt(1 + 4e-4L), GetParam());
+}
 
 // An open tube (radius 0.6, height 1) or a frustum (radii 0.8 → 0.4)
 // standing on the plate [−2, 2]², its axis at (0.1, 0.2), at height 1.1 or
