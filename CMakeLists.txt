@@ -89,6 +89,9 @@ if(VFSOLVE_BUILD_BENCH)
   # The far-field rule's constant against measured Gauss errors (docs/accuracy.md).
   add_executable(far_rule_ratios EXCLUDE_FROM_ALL bench/far_rule_ratios.cpp)
   target_include_directories(far_rule_ratios PRIVATE ${CMAKE_SOURCE_DIR})
+  # A pipe tilted a little over a plate against its reference (docs/accuracy.md).
+  add_executable(tilted_pipe_sweep EXCLUDE_FROM_ALL bench/tilted_pipe_sweep.cpp)
+  target_link_libraries(tilted_pipe_sweep PRIVATE vfsolve_core)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(kernel_bench EXCLUDE_FROM_ALL bench/kernel_bench.cpp)
