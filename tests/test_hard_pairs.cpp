@@ -602,10 +602,13 @@ TEST_P(HardPairs, PipeLyingOnATiltedPlate) { expect_pipe_over_tilted_plate(0, Ge
 // points see the plate clipped by their tangent planes), φ from the lowest
 // generator. At zc = 0.5 and tilt 9e-13 the contact had been decided cell
 // by cell (touching near one end, not near the other): 1.05e-8 off with an
-// estimate of 1.8e-9 at 1e-8. At tilt 1e-3 (the rim 2.5e-7 above the
-// plate) and resting on the rim at tilt 2e-2: uncertified (estimates 0.35
-// and 0.01 at 1e-8), or 4.8e-6 and 2.6e-6 off with estimates of 2e-7 at
-// 1e-6 on the plate's path before the rim's foot was split towards.
+// estimate of 1.8e-9 at 1e-8. At tilt 1e-3, the rim 2.5e-7 above the
+// plate or resting on it: uncertified (estimates 0.35 and 0.24 at 1e-8,
+// the curved side outer), and on the plate's path 4.8e-6 off with an
+// estimate of 2.1e-7 at 1e-6 before the rim's foot was split towards.
+// Resting on the rim at tilt 2e-2 (certified before, the curved side
+// outer) guards the plate's path at the threshold: 2.6e-6 off, estimate
+// 2.9e-7 there before the touching foot was made a corner.
 void expect_pipe_almost_on_plate(LD tilt, LD zc, double tol) {
   using reference::LDv;
   const LD m = std::sqrt(1 + tilt * tilt);
@@ -625,6 +628,9 @@ void expect_pipe_almost_on_plate(LD tilt, LD zc, double tol) {
 }
 TEST_P(HardPairs, PipeTiltedBy9e13OnAPlate) { expect_pipe_almost_on_plate(9e-13L, 0.5L, GetParam()); }
 TEST_P(HardPairs, PipeTiltedBy1e3OverAPlate) { expect_pipe_almost_on_plate(1e-3L, 0.5L, GetParam()); }
+TEST_P(HardPairs, PipeTiltedBy1e3RestingOnItsRim) {
+  expect_pipe_almost_on_plate(1e-3L, 0.5L / std::sqrt(1 + 1e-6L), GetParam());
+}
 TEST_P(HardPairs, PipeTiltedBy2e2RestingOnItsRim) {
   // The rim's lowest point on the plate: zc = R cos(atan t).
   expect_pipe_almost_on_plate(2e-2L, 0.5L / std::sqrt(1 + 4e-4L), GetParam());
