@@ -771,8 +771,14 @@ struct Recursion {
     };
     const auto to_foot = [&](const Region& c) { return box_to(c, clear.foot); };
     if (kind == Inner::sphere_piece) {
-      clear = ball_clearance(outer, inner.shape->enclosing_body());
-      clear_of_ball = clear.known && clear.gap >= 0.25 * std::max(outer.len_u, outer.len_v);
+      const ConvexBody ball = inner.shape->enclosing_body();
+      clear = ball_clearance(outer, ball);
+      // The cell's own clearance, not only its carrier's: a plate cell far
+      // from the foot of a ball 1e-3 above the plate is far from the ball
+      // (counted as near, its kinked cells went without the third order:
+      // 1.5e-8 off with an estimate of 1.4e-9 at 1e-8).
+      const double cell_gap = std::max(clear.gap, box_to(outer, ball.center) - ball.radius);
+      clear_of_ball = clear.known && cell_gap >= 0.25 * std::max(outer.len_u, outer.len_v);
     } else if (kind == Inner::facing_part && outer.planar) {
       // A pipe tilted a little over a plate comes nearest it at one point of
       // a rim, where the plate's integrand changes as near a sphere's foot

@@ -84,5 +84,43 @@ TEST(HardPairEntries, SphereInACubeTimesTwoEveryEntryWithinItsEstimate) {
   EXPECT_NEAR(double(to_z0), 1.0 / 6, 1e-10) << "reference F(sphere -> z0)";
 }
 
+// A ball of radius 0.5 1e-3 above the plate [−2, 2]² (its centre over
+// (0.2, 0.1)), grids [2, 3] on the plate and [3, 4] on the sphere, 1e-8:
+// plate cells far from the ball's foot had counted as near the ball (their
+// carrier is 1e-3 from it), so their kinked cells went without the third
+// order: these entries were 1.2–3 × their estimates. Still open, not
+// checked here: sphere patch 6 (θ ∈ [0, π/3], φ ∈ [π, 3π/2]) → plate patch
+// 2, 1.5e-8 off with an estimate of 1.4e-9 (docs/accuracy.md, "A ball over
+// a plate on grids").
+TEST(HardPairEntries, BallOverAPlateFarCellsTakeTheThirdOrder) {
+  constexpr double kTol = 1e-8;
+  const Scene scene = parse_scene(R"(
+surfaces:
+  - {name: plate, type: rectangle, origin: [-2, -2, 0], u: [4, 0, 0], v: [0, 4, 0], patches: [2, 3]}
+  - {name: ball, type: sphere, center: [0.2, 0.1, 0.501], radius: 0.5, axis: [0, 0, 1], ref: [1, 0, 0], patches: [3, 4]}
+)",
+                                  "ball_over_plate.yaml");
+  ComputeOptions opt;
+  opt.solver.tolerance = kTol;
+  opt.solver.enforce = Enforce::none;
+  const ViewFactorResult r = compute_view_factors(scene, opt);
+  const LD pi = std::numbers::pi_v<LD>, R = 0.5L;
+  for (const auto& [sp, pp] : {std::pair{0, 1}, std::pair{1, 5}, std::pair{4, 5}, std::pair{7, 3}, std::pair{8, 3}}) {
+    // Sphere patches θ (3 cells) fastest, plate patches x (2 cells) fastest.
+    const LD t0 = pi * (sp % 3) / 3, t1 = pi * (sp % 3 + 1) / 3, p0 = pi / 2 * (sp / 3), p1 = pi / 2 * (sp / 3 + 1);
+    const LD x0 = -2 + 2 * LD(pp % 2), x1 = x0 + 2, y0 = -2 + 4 * LD(pp / 2) / 3, y1 = y0 + 4.0L / 3;
+    const LD F = reference::sphere_patch_to_polygon({0.2L, 0.1L, 0.501L}, R, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, t0, t1, p0,
+                                                    p1, {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}}, 1e-14L);
+    const LD back = F * R * R * (p1 - p0) * (std::cos(t0) - std::cos(t1)) / ((x1 - x0) * (y1 - y0));
+    const int64_t i = r.first_patch[1] + sp, j = r.first_patch[0] + pp;
+    for (const auto& [a, b, exact] : {std::tuple{i, j, F}, std::tuple{j, i, back}}) {
+      const double err = std::abs(r.view_factors(a, b) - double(exact));
+      EXPECT_LE(err, kTol) << a << " -> " << b;
+      EXPECT_GE(r.error_estimates(a, b), err) << a << " -> " << b << ": " << r.view_factors(a, b) << ", reference "
+                                              << double(exact);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vfs
