@@ -290,16 +290,7 @@ bool polygon_reaches_into_cone(const Region& body_region, const Region& poly_reg
   const Vec3 x = body.center + body.axis * t;
   const double reach = body.radius_at(t) / along;
   if (!(reach > 0)) return false;
-  bool left = false, right = false;  // x against each edge, whatever the polygon's orientation
-  double nearest = 1e300;
-  for (int k = 0; k < 4; ++k) {
-    const Vec3& a = poly.v[k];
-    const Vec3& b = poly.v[(k + 1) % 4];
-    const double side = (b - a).cross(x - a).dot(poly.normal);
-    left = left || side > 0, right = right || side < 0;
-    nearest = std::min(nearest, segment_distance(a, b, x, x));
-  }
-  return !(left && right) || nearest < reach;
+  return distance_to_polygon(poly, x) < reach;  // x in the plane: 0 inside
 }
 
 
@@ -765,6 +756,7 @@ struct Recursion {
     bool at_contact = false;
     int contact_corner = -1;      // the corner of the cell at a touching ball's contact
     bool clear_of_ball = false;  // the cell's gap to the ball at least a quarter of its size
+    bool nearly_clear = false;   // ... at least a sixteenth: clear within two halvings
     BallClearance clear;         // of a sphere piece's ball from the outer carrier
     const auto box_to = [](const Region& c, const Vec3& p) {
       return ((c.aabb.lo - p).cwiseMax(p - c.aabb.hi).cwiseMax(0.0)).norm();
@@ -773,12 +765,16 @@ struct Recursion {
     if (kind == Inner::sphere_piece) {
       const ConvexBody ball = inner.shape->enclosing_body();
       clear = ball_clearance(outer, ball);
-      // The cell's own clearance, not only its carrier's: a plate cell far
-      // from the foot of a ball 1e-3 above the plate is far from the ball
+      // The cell's own clearance (exact for a polygon cell, however the
+      // scene is turned), not only its carrier's: a plate cell far from the foot of
+      // a ball 1e-3 above the plate is far from the ball
       // (counted as near, its kinked cells went without the third order:
       // 1.5e-8 off with an estimate of 1.4e-9 at 1e-8).
-      const double cell_gap = std::max(clear.gap, box_to(outer, ball.center) - ball.radius);
+      const double to_centre = is_polygon(outer) ? distance_to_polygon(polygon_of(outer), ball.center)
+                                                  : box_to(outer, ball.center);
+      const double cell_gap = std::max(clear.gap, to_centre - ball.radius);
       clear_of_ball = clear.known && cell_gap >= 0.25 * std::max(outer.len_u, outer.len_v);
+      nearly_clear = clear.known && cell_gap >= 0.0625 * std::max(outer.len_u, outer.len_v);
     } else if (kind == Inner::facing_part && outer.planar) {
       // A pipe tilted a little over a plate comes nearest it at one point of
       // a rim, where the plate's integrand changes as near a sphere's foot
@@ -919,7 +915,10 @@ struct Recursion {
     // was 1.3e-7 off. Widen it as for a kink across the cell (DESIGN.md §1).
     const double safety = kinked || at_contact ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
     e.error = safety * diff + kContourInnerShare * budget;
-    if (e.error <= budget || !may_split) {
+    // A large kinked cell a little nearer the ball than a quarter of its
+    // size skips the third order; split it until it is clear.
+    const bool split_until_clear = kind == Inner::sphere_piece && kinked && !clear_of_ball && nearly_clear;
+    if ((e.error <= budget && !split_until_clear) || !may_split) {
       e.hard = e.error > budget;
       total.add(e);
       return e.error;

@@ -133,4 +133,18 @@ EdgeReach polygon_edge_reach(const Region& cell, const Polygon4& poly) {
   return out;
 }
 
+double distance_to_polygon(const Polygon4& poly, const Vec3& p) {
+  const Vec3 foot = p - poly.normal.dot(p - poly.v[0]) * poly.normal;
+  bool left = false, right = false;  // the foot against each edge, whatever the polygon's orientation
+  double nearest = 1e300;
+  for (int k = 0; k < 4; ++k) {
+    const Vec3& a = poly.v[k];
+    const Vec3& b = poly.v[(k + 1) % 4];
+    const double side = (b - a).cross(foot - a).dot(poly.normal);
+    left = left || side > 0, right = right || side < 0;
+    nearest = std::min(nearest, segment_distance(a, b, p, p));
+  }
+  return left && right ? nearest : (p - foot).norm();
+}
+
 }  // namespace vfs

@@ -22,6 +22,10 @@ struct EdgeReach {
 // (hull_size != 4) both directions get the isotropic bound from its ball.
 EdgeReach polygon_edge_reach(const Region& cell, const Polygon4& poly);
 
+// Distance from p to the polygon (exact): to the foot of p on its plane
+// where that lies inside, else to the nearest edge.
+double distance_to_polygon(const Polygon4& poly, const Vec3& p);
+
 // Distance between two segments [p0, p1] and [q0, q1] (exact).
 double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
 
