@@ -88,10 +88,10 @@ TEST(HardPairEntries, SphereInACubeTimesTwoEveryEntryWithinItsEstimate) {
 // (0.2, 0.1)), grids [2, 3] on the plate and [3, 4] on the sphere, 1e-8:
 // plate cells far from the ball's foot had counted as near the ball (their
 // carrier is 1e-3 from it), so their kinked cells went without the third
-// order: these entries were 1.2–3 × their estimates. Still open, not
-// checked here: sphere patch 6 (θ ∈ [0, π/3], φ ∈ [π, 3π/2]) → plate patch
-// 2, 1.5e-8 off with an estimate of 1.4e-9 (docs/accuracy.md, "A ball over
-// a plate on grids").
+// order: these entries were 1.2–3 × their estimates, and sphere patch 6
+// (θ ∈ [0, π/3], φ ∈ [π, 3π/2]) → plate patch 2 1.5e-8 off with an
+// estimate of 1.4e-9 until a kinked cell nearly clear of the ball was split
+// until clear (docs/accuracy.md, "A ball over a plate on grids").
 TEST(HardPairEntries, BallOverAPlateFarCellsTakeTheThirdOrder) {
   constexpr double kTol = 1e-8;
   const Scene scene = parse_scene(R"(
@@ -105,7 +105,7 @@ surfaces:
   opt.solver.enforce = Enforce::none;
   const ViewFactorResult r = compute_view_factors(scene, opt);
   const LD pi = std::numbers::pi_v<LD>, R = 0.5L;
-  for (const auto& [sp, pp] : {std::pair{0, 1}, std::pair{1, 5}, std::pair{4, 5}, std::pair{7, 3}, std::pair{8, 3}}) {
+  for (const auto& [sp, pp] : {std::pair{0, 1}, std::pair{1, 5}, std::pair{4, 5}, std::pair{6, 2}, std::pair{7, 3}, std::pair{8, 3}}) {
     // Sphere patches θ (3 cells) fastest, plate patches x (2 cells) fastest.
     const LD t0 = pi * (sp % 3) / 3, t1 = pi * (sp % 3 + 1) / 3, p0 = pi / 2 * (sp / 3), p1 = pi / 2 * (sp / 3 + 1);
     const LD x0 = -2 + 2 * LD(pp % 2), x1 = x0 + 2, y0 = -2 + 4 * LD(pp / 2) / 3, y1 = y0 + 4.0L / 3;
