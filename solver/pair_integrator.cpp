@@ -11,6 +11,7 @@
 #include "solver/gauss_legendre.h"
 #include "solver/generator_contact.h"
 #include "solver/kernel.h"
+#include "solver/line_cut.h"
 #include "solver/min_sinusoid.h"
 #include "solver/nearest_parameters.h"
 #include "solver/point_set.h"
@@ -414,9 +415,11 @@ double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, i
 // `kinked`, if given, is set when the outer points see a clipped sphere in
 // different cases (whole, part, none): the outer integrand has a kink inside.
 // `corner` (0–3, bit 0 the u1 side, bit 1 the v1 side), if given: the Duffy
-// rule about that corner of the outer box instead (no `parts`).
+// rule about that corner of the outer box instead (no `parts`); `line`, if
+// given: the rule on each side of that line (no `parts`).
 double contour_pair(const Region& outer, const Region& inner, Inner kind, int order, double budget,
-                    int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr, int corner = -1) {
+                    int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr, int corner = -1,
+                    const LineCut* line = nullptr) {
   PointSet pts;
   // Each point's inner value to a share of the budget, spread by weight.
   const double per_area = kContourInnerShare * budget / std::max(outer.area, 1e-300);
@@ -425,6 +428,7 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
     bilinear_terms(outer, inner, order, per_area, evals, terms);
   } else {
     if (corner >= 0) sample_box_duffy(*outer.shape, outer.sign, outer.box, corner & 1, corner & 2, order, pts);
+    else if (line) sample_box_cut(*outer.shape, outer.sign, outer.box, *line, order, pts);
     else sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
     terms.resize(pts.size());
   }
@@ -469,7 +473,7 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
   // Each term is |m| F(p → part of inner) ≥ 0; a contour around a sliver
   // the point barely sees can round to −1e-18 (a cone patch on a plate cell).
   for (double& t : terms) t = std::max(t, 0.0);
-  if (parts && corner < 0) *parts = unresolved_parts(terms, order);
+  if (parts && corner < 0 && !line) *parts = unresolved_parts(terms, order);
   if (kinked) *kinked = (cases_seen & (cases_seen - 1)) != 0 || layouts_differ;
   double sum = 0.0;
   for (double t : terms) sum += t;
@@ -799,8 +803,11 @@ struct Recursion {
     // direction from the end there, so a thin cell beside it varies across
     // its length on its width: graded only in u, 1-patch pipe at 1e-6 ran
     // into the work cap with strips 750 : 1), and widen cells on the line.
+    LineCut line_cut;
+    bool line_cut_found = false;
+    GeneratorContact line;  // of a pipe lying on the plate: its ends' cells split last
     if (kind == Inner::facing_part && outer.planar) {
-      const GeneratorContact line = generator_contact(outer, inner);
+      line = generator_contact(outer, inner);
       if (line.touching) {
         const double slack = 1e-12 * (1 + outer.radius + line.a.norm());
         at_contact = segment_meets_box(line.a, line.b, outer.aabb, slack);
@@ -812,17 +819,47 @@ struct Recursion {
         // resolves (a cone on a plate, ends at u = 0.19 and 0.70: cells
         // graded to the depth limit there).
         const Vec3 along = (line.b - line.a).normalized();
+        // An end inside the cell: cut there first (its parameters by
+        // Gauss–Newton), so that it is a corner of the cells around it (a
+        // disk with the end 3e-3 off a dyadic corner, cells holding it
+        // inside: orders agreed falsely, F 1.9e-9 off, estimate 1.6e-9).
+        const auto split_at_end = [&](const Vec3& end) {
+          const double tol = 1e-12 * (1 + end.norm());
+          double u, v;
+          return holds(end) && nearest_parameters(*outer.shape, outer.box, end, tol, u, v) &&
+                 (outer.shape->eval(u, v).x - end).norm() <= tol && regular_at(*outer.shape, u, v) &&
+                 split_at_parameters(outer, u, v, c1, c2);
+        };
         const bool cut = (at_contact && split_at_line(outer, line.a, line.across, c1, c2)) ||
                          split_at_line(outer, line.a, along, c1, c2) ||
-                         split_at_line(outer, line.b, along, c1, c2);
+                         split_at_line(outer, line.b, along, c1, c2) || split_at_end(line.a) ||
+                         split_at_end(line.b);
         const bool square = !cut && at_contact && (holds(line.a) || holds(line.b)) &&
                             std::max(outer.len_u, outer.len_v) > 4 * std::min(outer.len_u, outer.len_v);
         if (square) split_region(outer, c1, c2);
         if (may_split && (cut || square)) {
           return run_halves(c1, c2, inner, kind, budget, depth);
         }
+        // The same lines oblique to the parameter lines (a chord of a disk):
+        // integrate each side of the first one crossing the cell by its own
+        // rule. A cell holding an end has both through it and keeps the
+        // grading above.
+        if (!cut && !holds(line.a) && !holds(line.b)) {
+          const std::pair<Vec3, Vec3> lines[] = {{line.a, line.across}, {line.a, along}, {line.b, along}};
+          for (int k = at_contact ? 0 : 1; k < 3 && !line_cut_found; ++k) {
+            const LineCrossing crossing = line_crossing(outer, lines[k].first, lines[k].second, line_cut, c1, c2);
+            if (crossing == LineCrossing::split && may_split) return run_halves(c1, c2, inner, kind, budget, depth);
+            line_cut_found = crossing == LineCrossing::cut;
+            if (line_cut_found && k > 0) {
+              const ConvexBody body = inner.shape->enclosing_body();
+              line_cut.layer_radius = body.radius_at(k == 1 ? inner.box.u0 : inner.box.u1);
+              line_cut.contact = line.a, line_cut.across = line.across;
+            }
+          }
+        }
       }
     }
+    const LineCut* oblique = line_cut_found ? &line_cut : nullptr;
     // The inner box's parameter lines through the outer cell: across them
     // the quadrants' parts of it change shape (a kink). Cut there first.
     if (kind == Inner::bilinear_part && may_split) {
@@ -844,9 +881,9 @@ struct Recursion {
     PairEstimate e;
     Unresolved parts;
     bool kinked = false;
-    double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations, nullptr, nullptr, contact_corner);
+    double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations, nullptr, nullptr, contact_corner, oblique);
     double hi =
-        contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked, contact_corner);
+        contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked, contact_corner, oblique);
     double diff = std::abs(hi - lo);
     // The Duffy rule at the contact converges geometrically (the integrand
     // is smooth in its variables): raise its order to the cap before
@@ -876,7 +913,7 @@ struct Recursion {
     // patch grids at 1e-8 hit the work cap, rows 1.3e-4 off).
     const bool facing = kind == Inner::facing_part || kind == Inner::cut_facing_part;
     if (kinked && (facing || (kind == Inner::sphere_piece && clear_of_ball))) {
-      const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations);
+      const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations, nullptr, nullptr, -1, oblique);
       diff = std::max(diff, std::abs(higher - hi));
       e.value = higher;
     }
@@ -890,7 +927,9 @@ struct Recursion {
     // close to 1, where two orders' difference underestimates the error by
     // about 1/(1 − ρ⁻⁴): orders 16 and 18 1.8e-9 apart on cells whose sum
     // was 1.3e-7 off. Widen it as for a kink across the cell (DESIGN.md §1).
-    const double safety = kinked || at_contact ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
+    // A cell cut at an oblique line likewise (the layer along an end plane's
+    // trace is graded, not removed).
+    const double safety = kinked || at_contact || oblique ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
     e.error = safety * diff + kContourInnerShare * budget;
     if (e.error <= budget || !may_split) {
       e.hard = e.error > budget;
@@ -907,6 +946,10 @@ struct Recursion {
     // down to the depth limit: 2^10 uncertified leaves per pair.)
     if (self) {
       split_towards_edges(outer, inner.box, c1, c2);
+    } else if (oblique) {
+      // No parts from the cut rule: across the longer side, the farther half first.
+      split_region(outer, c1, c2);
+      if (touches(outer, inner) && sampled_distance(c1, inner) < sampled_distance(c2, inner)) std::swap(c1, c2);
     } else if (contact_corner >= 0) {
       // Across the longer side, so that the contact cell stays square (its
       // rule's error scales with its area); the contact's half last.
@@ -924,9 +967,19 @@ struct Recursion {
       // The farther half first: it needs less of the budget. Towards a
       // touching sphere's contact point by the distance to it (samples of a
       // large sphere's patch lie far from a small cell that holds it).
+      // Towards an end of a pipe's contact line likewise (sampled distances
+      // see the whole line: the end's half ran first, with half the budget,
+      // at every level).
       const bool point_contact = clear.known && clear.gap <= 0;
+      const auto holds_end = [&](const Region& c) {
+        const double slack = 1e-12 * (1 + c.radius + line.a.norm());
+        return line.touching &&
+               (segment_meets_box(line.a, line.a, c.aabb, slack) || segment_meets_box(line.b, line.b, c.aabb, slack));
+      };
+      const bool end_first = holds_end(c1) && !holds_end(c2), end_last = holds_end(c2) && !holds_end(c1);
       if (point_contact ? to_foot(c1) < to_foot(c2)
-                        : touches(outer, inner) && sampled_distance(c1, inner) < sampled_distance(c2, inner))
+                        : end_first || (!end_last && touches(outer, inner) &&
+                                        sampled_distance(c1, inner) < sampled_distance(c2, inner)))
         std::swap(c1, c2);
     }
     return run_halves(c1, c2, inner, kind, budget, depth);

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -15,6 +17,7 @@
 #include "tests/cylinder_on_plane_reference.h"
 #include "tests/hard_pair_references.h"
 #include "tests/parallel_cylinder_reference.h"
+#include "tests/pipe_on_disk_reference.h"
 #include "tests/result_checks.h"
 #include "tests/sphere_patch_polygon_reference.h"
 #include "tests/sphere_cylinder_reference.h"
@@ -670,6 +673,49 @@ void expect_cone_on_floor(int nh, int nf, int nx, int ny, double tol) {
 }
 TEST_P(HardPairs, ConeLyingOnAPlate) { expect_cone_on_floor(1, 1, 1, 1, GetParam()); }
 TEST_P(HardPairs, ConeLyingOnAPlateWithPatchGrids) { expect_cone_on_floor(2, 4, 2, 3, GetParam()); }
+
+// A pipe (radius 0.5, length 2) lying on a disk of radius 3, its contact line
+// the chord 0.7 from the centre, turned by `deg` about the disk's axis: F is
+// the same at every turn, but the chord moves against the disk's (r, θ)
+// grid, along none of its parameter lines (nor are the end planes' traces).
+// Grids nh × nf on the pipe (φ from the top, the contact at φ = 180°), nr × nt
+// on the disk. Every pipe patch's share of the disk and both surface factors
+// against the long-double reference (tests/pipe_on_disk_reference.h: from the
+// pipe's side, the disk clipped by each point's tangent plane); with one disk
+// patch those shares are the entries, checked both ways.
+void expect_pipe_on_disk(double deg, int nh, int nf, int nr, int nt, double tol) {
+  const double a = deg * std::numbers::pi / 180, ca = std::cos(a), sa = std::sin(a);
+  const ViewFactorResult r = solve(
+      "surfaces:\n  - {name: plate, type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 3, ref: [1, 0, 0], "
+      "patches: " + grid(nr, nt) + "}\n  - {name: pipe, type: cylinder, center: [" + num(-0.7 * sa - ca) + ", " +
+          num(0.7 * ca - sa) + ", 0.5], axis: [" + num(ca) + ", " + num(sa) +
+          ", 0], radius: 0.5, height: 2, ref: [0, 0, 1], patches: " + grid(nh, nf) + "}\n",
+      tol);
+  expect_sane(r);
+  const LD disk_area = 9 * kPi, patch_area = 2 * kPi / (nh * nf);
+  LD total = 0;
+  for (int k = 0; k < nh * nf; ++k) {
+    const LD x0 = -1 + 2 * LD(k % nh) / nh, x1 = -1 + 2 * LD(k % nh + 1) / nh;
+    const LD f0 = 2 * kPi * (k / nh) / nf - kPi, f1 = 2 * kPi * (k / nh + 1) / nf - kPi;  // from the contact
+    const LD f = reference::pipe_patch_to_disk_patch(0.5L, 0.7L, x0, x1, f0, f1, {0, 3, 0, 2 * kPi});
+    const int64_t i = r.first_patch[1] + k;
+    expect_patch_to_surface(r, i, 0, f, tol);
+    if (nr * nt == 1) expect_entry(r, r.first_patch[0], i, f * patch_area / disk_area, tol);
+    total += f / (nh * nf);
+  }
+  expect_surface(r, 1, 0, total, tol);
+  expect_surface(r, 0, 1, total * 2 * kPi / disk_area, tol);
+  if (nh * nf * nr * nt == 1) expect_certified(r, tol);
+}
+// One patch each at four turns (0° and 73° were hard at 1e-8 before acc-10p:
+// the chord's ends inside cells, and the layer along the end planes' traces),
+// and patch grids at 0° (the contact on the pipe's patch edge, the chord
+// across disk cells): docs/accuracy.md, "acc-10p".
+TEST_P(HardPairs, PipeLyingOnADiskAlongAChord) { expect_pipe_on_disk(0, 1, 1, 1, 1, GetParam()); }
+TEST_P(HardPairs, PipeLyingOnADiskAlongAChordTurned17) { expect_pipe_on_disk(17, 1, 1, 1, 1, GetParam()); }
+TEST_P(HardPairs, PipeLyingOnADiskAlongAChordTurned73) { expect_pipe_on_disk(73, 1, 1, 1, 1, GetParam()); }
+TEST_P(HardPairs, PipeLyingOnADiskAlongAChordTurned150) { expect_pipe_on_disk(150, 1, 1, 1, 1, GetParam()); }
+TEST(HardPairsAt1e6, PipeLyingOnADiskAlongAChordWithPatchGrids) { expect_pipe_on_disk(0, 4, 2, 3, 4, 1e-6); }
 
 // At 1e-6 only: 1-4 s on one core, 4.5 s for one patch each at 1e-8; the
 // [2, 4] grids at gap 1e-3 take 10 s at 1e-6 (docs/accuracy.md).
