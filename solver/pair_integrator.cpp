@@ -589,6 +589,16 @@ int corner_at(const Region& r, const Vec3& point, double tol) {
   return -1;
 }
 
+// (u, v) moved onto the edges of `box` that the point `at` = x(u, v) lies
+// within `tol` of (by the parameter speeds there).
+void snap_to_edges(const ParamBox& box, const SurfacePoint& at, double tol, double& u, double& v) {
+  const double su = at.xu.norm(), sv = at.xv.norm();
+  for (const double edge : {box.u0, box.u1})
+    if (std::abs(u - edge) * su <= tol) u = edge;
+  for (const double edge : {box.v0, box.v1})
+    if (std::abs(v - edge) * sv <= tol) v = edge;
+}
+
 // Splits `r` at the parameter line u = u_at (or, if that is not strictly
 // inside, v = v_at): a contact point there becomes a corner of both halves.
 bool split_at_parameters(const Region& r, double u_at, double v_at, Region& c1, Region& c2) {
@@ -823,12 +833,19 @@ struct Recursion {
         // Gauss–Newton), so that it is a corner of the cells around it (a
         // disk with the end 3e-3 off a dyadic corner, cells holding it
         // inside: orders agreed falsely, F 1.9e-9 off, estimate 1.6e-9).
+        // Parameters within the tolerance of an edge are that edge: Gauss–Newton
+        // from a neighbour's box put the end 1e-12 off the corner its first
+        // cut made, and each cell at the corner was cut again 1e-12 from its
+        // edge (120°: slivers thinned to zero width, split to the depth limit,
+        // the work cap spent there).
         const auto split_at_end = [&](const Vec3& end) {
           const double tol = 1e-12 * (1 + end.norm());
           double u, v;
-          return holds(end) && nearest_parameters(*outer.shape, outer.box, end, tol, u, v) &&
-                 (outer.shape->eval(u, v).x - end).norm() <= tol && regular_at(*outer.shape, u, v) &&
-                 split_at_parameters(outer, u, v, c1, c2);
+          if (!holds(end) || !nearest_parameters(*outer.shape, outer.box, end, tol, u, v)) return false;
+          const SurfacePoint at = outer.shape->eval(u, v);
+          if (!((at.x - end).norm() <= tol) || !regular_at(*outer.shape, u, v)) return false;
+          snap_to_edges(outer.box, at, tol, u, v);
+          return split_at_parameters(outer, u, v, c1, c2);
         };
         const bool cut = (at_contact && split_at_line(outer, line.a, line.across, c1, c2)) ||
                          split_at_line(outer, line.a, along, c1, c2) ||
@@ -842,19 +859,41 @@ struct Recursion {
         }
         // The same lines oblique to the parameter lines (a chord of a disk):
         // integrate each side of the first one crossing the cell by its own
-        // rule. A cell holding an end has both through it and keeps the
-        // grading above.
-        if (!cut && !holds(line.a) && !holds(line.b)) {
+        // rule. A cell holding an end (at a corner, after the cut above) is
+        // cut only if the contact line alone enters it, else graded: the contact line
+        // tangent to a circle of the disk at the corner and left uncut there
+        // put a sliver of the jump between the edge and the first nodes
+        // (pipe patch [0, 0.5] x half, disk quarter ring at 1e-6: 9.3e-7 off,
+        // estimate 2.8e-7).
+        if (!cut) {
+          const bool at_end = holds(line.a) || holds(line.b);
           const std::pair<Vec3, Vec3> lines[] = {{line.a, line.across}, {line.a, along}, {line.b, along}};
-          for (int k = at_contact ? 0 : 1; k < 3 && !line_cut_found; ++k) {
-            const LineCrossing crossing = line_crossing(outer, lines[k].first, lines[k].second, line_cut, c1, c2);
-            if (crossing == LineCrossing::split && may_split) return run_halves(c1, c2, inner, kind, budget, depth);
-            line_cut_found = crossing == LineCrossing::cut;
-            if (line_cut_found && k > 0) {
-              const ConvexBody body = inner.shape->enclosing_body();
-              line_cut.layer_radius = body.radius_at(k == 1 ? inner.box.u0 : inner.box.u1);
-              line_cut.contact = line.a, line_cut.across = line.across;
+          int first = -1;
+          LineCrossing crossing = LineCrossing::none;
+          for (int k = at_contact ? 0 : 1; k < 3; ++k) {
+            LineCut c;
+            Region d1, d2;
+            const LineCrossing x = line_crossing(outer, lines[k].first, lines[k].second, c, d1, d2);
+            if (x == LineCrossing::none) continue;
+            if (first >= 0) {  // at an end: a second line through the cell
+              first = -1;
+              break;
             }
+            first = k, crossing = x, line_cut = c, c1 = d1, c2 = d2;
+            if (!at_end) break;
+          }
+          // At an end only the contact line: a trace's layer, y²/(2ρ) wide,
+          // shrinks to the end there, faster than the pieces graded towards
+          // it (pipe patch [-1, -0.5] x half, disk ring [1, 2] quarter, the
+          // trace the diagonal of a corner cell: 8.2e-7 off, estimate 1.2e-7).
+          if (at_end && first > 0) first = -1;
+          if (crossing == LineCrossing::split && first >= 0 && may_split)
+            return run_halves(c1, c2, inner, kind, budget, depth);
+          line_cut_found = first >= 0 && crossing == LineCrossing::cut;
+          if (line_cut_found && first > 0) {
+            const ConvexBody body = inner.shape->enclosing_body();
+            line_cut.layer_radius = body.radius_at(first == 1 ? inner.box.u0 : inner.box.u1);
+            line_cut.contact = line.a, line_cut.across = line.across;
           }
         }
       }

@@ -707,15 +707,20 @@ void expect_pipe_on_disk(double deg, int nh, int nf, int nr, int nt, double tol)
   expect_surface(r, 0, 1, total * 2 * kPi / disk_area, tol);
   if (nh * nf * nr * nt == 1) expect_certified(r, tol);
 }
-// One patch each at four turns (0° and 73° were hard at 1e-8 before acc-10p:
-// the chord's ends inside cells, and the layer along the end planes' traces),
+// One patch each at five turns (0° and 73° were hard at 1e-8 before acc-10p:
+// the chord's ends inside cells, and the layer along the end planes' traces;
+// 120° was hard on the branch until an end's parameters snapped to the edges),
 // and patch grids at 0° (the contact on the pipe's patch edge, the chord
 // across disk cells): docs/accuracy.md, "acc-10p".
 TEST_P(HardPairs, PipeLyingOnADiskAlongAChord) { expect_pipe_on_disk(0, 1, 1, 1, 1, GetParam()); }
 TEST_P(HardPairs, PipeLyingOnADiskAlongAChordTurned17) { expect_pipe_on_disk(17, 1, 1, 1, 1, GetParam()); }
 TEST_P(HardPairs, PipeLyingOnADiskAlongAChordTurned73) { expect_pipe_on_disk(73, 1, 1, 1, 1, GetParam()); }
+TEST_P(HardPairs, PipeLyingOnADiskAlongAChordTurned120) { expect_pipe_on_disk(120, 1, 1, 1, 1, GetParam()); }
 TEST_P(HardPairs, PipeLyingOnADiskAlongAChordTurned150) { expect_pipe_on_disk(150, 1, 1, 1, 1, GetParam()); }
 TEST(HardPairsAt1e6, PipeLyingOnADiskAlongAChordWithPatchGrids) { expect_pipe_on_disk(0, 4, 2, 3, 4, 1e-6); }
+// Pipe patches ending inside the disk, at 73° (2 hard, 0.44 estimated before
+// the contact line alone was cut in the cells at an end).
+TEST(HardPairsAt1e6, PipeLyingOnADiskAlongAChordWithPipeGridTurned73) { expect_pipe_on_disk(73, 4, 2, 1, 1, 1e-6); }
 
 // At 1e-6 only: 1-4 s on one core, 4.5 s for one patch each at 1e-8; the
 // [2, 4] grids at gap 1e-3 take 10 s at 1e-6 (docs/accuracy.md).
