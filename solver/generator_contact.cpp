@@ -42,6 +42,7 @@ GeneratorContact generator_contact(const Region& plane, const Region& conic) {
   const Vec3 along = out.b - out.a;
   if (!(along.norm() > 0)) return out;
   out.across = n.cross(along).normalized();
+  out.patch_edge = !(phi > conic.box.v0 + slack && phi < conic.box.v1 - slack);
   out.touching = true;
   return out;
 }

@@ -15,6 +15,7 @@ struct GeneratorContact {
   bool touching = false;
   Vec3 a = Vec3::Zero(), b = Vec3::Zero();  // the contact segment, over the conic region's heights
   Vec3 across = Vec3::Zero();               // unit, in the plane, perpendicular to the segment
+  bool patch_edge = false;  // the generator is an edge of the conic region's φ range: F jumps across the line
 };
 
 // `plane` planar, `conic` the outside of a cylinder or cone: the generator of

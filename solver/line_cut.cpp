@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "solver/gauss_legendre.h"
+#include "solver/illinois_root.h"
 
 namespace vfs {
 namespace {
@@ -14,29 +15,15 @@ double side(const Shape& shape, const LineCut& cut, double u, double v) {
   return cut.normal.dot(shape.eval(u, v).x - cut.point);
 }
 
-// The root of `f` in [a, b] (Illinois regula falsi); the nearer end when
-// rounding left no sign change.
+// The root of `f` in [a, b]; the nearer end when rounding left no sign
+// change.
 template <class F>
-double root_between(F f, double a, double b) {
-  double fa = f(a), fb = f(b);
+double root_between(const F& f, double a, double b) {
+  const double fa = f(a), fb = f(b);
   if (fa == 0) return a;
   if (fb == 0) return b;
   if ((fa < 0) == (fb < 0)) return std::abs(fa) <= std::abs(fb) ? a : b;
-  int last = 0;
-  for (int it = 0; it < 100 && std::abs(b - a) > 1e-15 * (std::abs(a) + std::abs(b)); ++it) {
-    const double c = (a * fb - b * fa) / (fb - fa), fc = f(c);
-    if (fc == 0) return c;
-    if ((fc < 0) == (fa < 0)) {
-      a = c, fa = fc;
-      if (last == -1) fb *= 0.5;
-      last = -1;
-    } else {
-      b = c, fb = fc;
-      if (last == 1) fa *= 0.5;
-      last = 1;
-    }
-  }
-  return 0.5 * (a + b);
+  return illinois_root(f, a, b, fa, fb);
 }
 
 }  // namespace

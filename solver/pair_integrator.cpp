@@ -859,18 +859,25 @@ struct Recursion {
         }
         // The same lines oblique to the parameter lines (a chord of a disk):
         // integrate each side of the first one crossing the cell by its own
-        // rule. A cell holding an end (at a corner, after the cut above) is
-        // cut only if the contact line alone enters it, else graded: the contact line
-        // tangent to a circle of the disk at the corner and left uncut there
-        // put a sliver of the jump between the edge and the first nodes
-        // (pipe patch [0, 0.5] x half, disk quarter ring at 1e-6: 9.3e-7 off,
-        // estimate 2.8e-7).
+        // rule. The contact line only where F jumps across it (the pipe's
+        // patch ends there); where it only kinks, the cells are graded: the
+        // cut rule's nodes crowd the line where it is tangent to a circle of
+        // the disk, and points within ~1e-8 R of the contact see a facing
+        // part whose silhouette (a near double root of the facing sinusoid)
+        // is rounding noise (pipe patch [-1, 0] x the third about the
+        // contact, disk quarter, 1e-8: orders 3-25 scattered by 4 % on cells
+        // 1e-7 wide, the work cap spent). A cell holding an end (at a corner
+        // after the cut above) is cut only if the contact line alone enters
+        // it, else graded: the contact line tangent to a circle of the disk
+        // at the corner and left uncut put a sliver of the jump between the
+        // edge and the first nodes (pipe patch [0, 0.5] x half, disk quarter
+        // ring, 1e-6: 9.3e-7 off, estimate 2.8e-7).
         if (!cut) {
           const bool at_end = holds(line.a) || holds(line.b);
           const std::pair<Vec3, Vec3> lines[] = {{line.a, line.across}, {line.a, along}, {line.b, along}};
           int first = -1;
           LineCrossing crossing = LineCrossing::none;
-          for (int k = at_contact ? 0 : 1; k < 3; ++k) {
+          for (int k = at_contact && line.patch_edge ? 0 : 1; k < 3; ++k) {
             LineCut c;
             Region d1, d2;
             const LineCrossing x = line_crossing(outer, lines[k].first, lines[k].second, c, d1, d2);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solver/gauss_legendre.h"
+#include "solver/illinois_root.h"
 #include "solver/point_set.h"
 
 namespace vfs {
@@ -52,26 +53,13 @@ void roots_on_line(const G& g, double a, double b, std::vector<double>& out,
     const double* c = which == 0 ? c1 : c2;
     for (int k = 0; k + 1 < n; ++k) {
       if ((c[k] > 0) == (c[k + 1] > 0)) continue;
-      double lo = ts[k], hi = ts[k + 1];
-      double flo = c[k], fhi = c[k + 1];
-      int side = 0;
-      for (int it = 0; it < 60 && hi - lo > 1e-15 * (std::abs(lo) + std::abs(hi) + 1e-300); ++it) {
-        const double t = (flo == fhi) ? 0.5 * (lo + hi) : (lo * fhi - hi * flo) / (fhi - flo);
-        double v1, v2;
-        g(t, v1, v2);
-        const double ft = which == 0 ? v1 : v2;
-        if ((ft > 0) == (flo > 0)) {
-          lo = t, flo = ft;
-          if (side == -1) fhi *= 0.5;
-          side = -1;
-        } else {
-          hi = t, fhi = ft;
-          if (side == 1) flo *= 0.5;
-          side = 1;
-        }
-        if (ft == 0) { lo = hi = t; break; }
-      }
-      out.push_back(0.5 * (lo + hi));
+      out.push_back(illinois_root(
+          [&](double t) {
+            double v1, v2;
+            g(t, v1, v2);
+            return which == 0 ? v1 : v2;
+          },
+          ts[k], ts[k + 1], c[k], c[k + 1]));
     }
   }
 }

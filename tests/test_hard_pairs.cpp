@@ -721,6 +721,10 @@ TEST(HardPairsAt1e6, PipeLyingOnADiskAlongAChordWithPatchGrids) { expect_pipe_on
 // Pipe patches ending inside the disk, at 73° (2 hard, 0.44 estimated before
 // the contact line alone was cut in the cells at an end).
 TEST(HardPairsAt1e6, PipeLyingOnADiskAlongAChordWithPipeGridTurned73) { expect_pipe_on_disk(73, 4, 2, 1, 1, 1e-6); }
+// The contact inside pipe patches that end where the chord is tangent to a
+// circle of the disk's cuts, at 1e-8 (2 hard, 1.6e-3 estimated while the
+// contact line was cut there too; certified on main in 6.8 s).
+TEST(HardPairsAt1e8, PipeLyingOnADiskAlongAChordWithPatchGridsTurned45) { expect_pipe_on_disk(45, 2, 3, 2, 4, 1e-8); }
 
 // At 1e-6 only: 1-4 s on one core, 4.5 s for one patch each at 1e-8; the
 // [2, 4] grids at gap 1e-3 take 10 s at 1e-6 (docs/accuracy.md).
