@@ -11,6 +11,7 @@
 #include "solver/gauss_legendre.h"
 #include "solver/generator_contact.h"
 #include "solver/kernel.h"
+#include "solver/line_cut.h"
 #include "solver/min_sinusoid.h"
 #include "solver/nearest_parameters.h"
 #include "solver/point_set.h"
@@ -416,9 +417,11 @@ double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, i
 // `kinked`, if given, is set when the outer points see a clipped sphere in
 // different cases (whole, part, none): the outer integrand has a kink inside.
 // `corner` (0–3, bit 0 the u1 side, bit 1 the v1 side), if given: the Duffy
-// rule about that corner of the outer box instead (no `parts`).
+// rule about that corner of the outer box instead (no `parts`); `line`, if
+// given: the rule on each side of that line (no `parts`).
 double contour_pair(const Region& outer, const Region& inner, Inner kind, int order, double budget,
-                    int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr, int corner = -1) {
+                    int64_t& evals, Unresolved* parts = nullptr, bool* kinked = nullptr, int corner = -1,
+                    const LineCut* line = nullptr) {
   PointSet pts;
   // Each point's inner value to a share of the budget, spread by weight.
   const double per_area = kContourInnerShare * budget / std::max(outer.area, 1e-300);
@@ -427,6 +430,7 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
     bilinear_terms(outer, inner, order, per_area, evals, terms);
   } else {
     if (corner >= 0) sample_box_duffy(*outer.shape, outer.sign, outer.box, corner & 1, corner & 2, order, pts);
+    else if (line) sample_box_cut(*outer.shape, outer.sign, outer.box, *line, order, pts);
     else sample_box(*outer.shape, outer.sign, outer.box, order, order, pts);
     terms.resize(pts.size());
   }
@@ -471,7 +475,7 @@ double contour_pair(const Region& outer, const Region& inner, Inner kind, int or
   // Each term is |m| F(p → part of inner) ≥ 0; a contour around a sliver
   // the point barely sees can round to −1e-18 (a cone patch on a plate cell).
   for (double& t : terms) t = std::max(t, 0.0);
-  if (parts && corner < 0) *parts = unresolved_parts(terms, order);
+  if (parts && corner < 0 && !line) *parts = unresolved_parts(terms, order);
   if (kinked) *kinked = (cases_seen & (cases_seen - 1)) != 0 || layouts_differ;
   double sum = 0.0;
   for (double t : terms) sum += t;
@@ -585,6 +589,16 @@ int corner_at(const Region& r, const Vec3& point, double tol) {
     if ((r.shape->eval(u, v).x - point).norm() <= tol) return regular_at(*r.shape, u, v) ? c : -1;
   }
   return -1;
+}
+
+// (u, v) moved onto the edges of `box` that the point `at` = x(u, v) lies
+// within `tol` of (by the parameter speeds there).
+void snap_to_edges(const ParamBox& box, const SurfacePoint& at, double tol, double& u, double& v) {
+  const double su = at.xu.norm(), sv = at.xv.norm();
+  for (const double edge : {box.u0, box.u1})
+    if (std::abs(u - edge) * su <= tol) u = edge;
+  for (const double edge : {box.v0, box.v1})
+    if (std::abs(v - edge) * sv <= tol) v = edge;
 }
 
 // Splits `r` at the parameter line u = u_at (or, if that is not strictly
@@ -822,8 +836,11 @@ struct Recursion {
     // direction from the end there, so a thin cell beside it varies across
     // its length on its width: graded only in u, 1-patch pipe at 1e-6 ran
     // into the work cap with strips 750 : 1), and widen cells on the line.
+    LineCut line_cut;
+    bool line_cut_found = false;
+    GeneratorContact line;  // of a pipe lying on the plate: its ends' cells split last
     if (kind == Inner::facing_part && outer.planar) {
-      const GeneratorContact line = generator_contact(outer, inner);
+      line = generator_contact(outer, inner);
       if (line.touching) {
         const double slack = 1e-12 * (1 + outer.radius + line.a.norm());
         at_contact = segment_meets_box(line.a, line.b, outer.aabb, slack);
@@ -835,17 +852,83 @@ struct Recursion {
         // resolves (a cone on a plate, ends at u = 0.19 and 0.70: cells
         // graded to the depth limit there).
         const Vec3 along = (line.b - line.a).normalized();
+        // An end inside the cell: cut there first (its parameters by
+        // Gauss–Newton), so that it is a corner of the cells around it (a
+        // disk with the end 3e-3 off a dyadic corner, cells holding it
+        // inside: orders agreed falsely, F 1.9e-9 off, estimate 1.6e-9).
+        // Parameters within the tolerance of an edge are that edge: Gauss–Newton
+        // from a neighbour's box put the end 1e-12 off the corner its first
+        // cut made, and each cell at the corner was cut again 1e-12 from its
+        // edge (120°: slivers thinned to zero width, split to the depth limit,
+        // the work cap spent there).
+        const auto split_at_end = [&](const Vec3& end) {
+          const double tol = 1e-12 * (1 + end.norm());
+          double u, v;
+          if (!holds(end) || !nearest_parameters(*outer.shape, outer.box, end, tol, u, v)) return false;
+          const SurfacePoint at = outer.shape->eval(u, v);
+          if (!((at.x - end).norm() <= tol) || !regular_at(*outer.shape, u, v)) return false;
+          snap_to_edges(outer.box, at, tol, u, v);
+          return split_at_parameters(outer, u, v, c1, c2);
+        };
         const bool cut = (at_contact && split_at_line(outer, line.a, line.across, c1, c2)) ||
                          split_at_line(outer, line.a, along, c1, c2) ||
-                         split_at_line(outer, line.b, along, c1, c2);
+                         split_at_line(outer, line.b, along, c1, c2) || split_at_end(line.a) ||
+                         split_at_end(line.b);
         const bool square = !cut && at_contact && (holds(line.a) || holds(line.b)) &&
                             std::max(outer.len_u, outer.len_v) > 4 * std::min(outer.len_u, outer.len_v);
         if (square) split_region(outer, c1, c2);
         if (may_split && (cut || square)) {
           return run_halves(c1, c2, inner, kind, budget, depth);
         }
+        // The same lines oblique to the parameter lines (a chord of a disk):
+        // integrate each side of the first one crossing the cell by its own
+        // rule. The contact line only where F jumps across it (the pipe's
+        // patch ends there); where it only kinks, the cells are graded: the
+        // cut rule's nodes crowd the line where it is tangent to a circle of
+        // the disk, and points within ~1e-8 R of the contact see a facing
+        // part whose silhouette (a near double root of the facing sinusoid)
+        // is rounding noise (pipe patch [-1, 0] x the third about the
+        // contact, disk quarter, 1e-8: orders 3-25 scattered by 4 % on cells
+        // 1e-7 wide, the work cap spent). A cell holding an end (at a corner
+        // after the cut above) is cut only if the contact line alone enters
+        // it, else graded: the contact line tangent to a circle of the disk
+        // at the corner and left uncut put a sliver of the jump between the
+        // edge and the first nodes (pipe patch [0, 0.5] x half, disk quarter
+        // ring, 1e-6: 9.3e-7 off, estimate 2.8e-7).
+        if (!cut) {
+          const bool at_end = holds(line.a) || holds(line.b);
+          const std::pair<Vec3, Vec3> lines[] = {{line.a, line.across}, {line.a, along}, {line.b, along}};
+          int first = -1;
+          LineCrossing crossing = LineCrossing::none;
+          for (int k = at_contact && line.patch_edge ? 0 : 1; k < 3; ++k) {
+            LineCut c;
+            Region d1, d2;
+            const LineCrossing x = line_crossing(outer, lines[k].first, lines[k].second, c, d1, d2);
+            if (x == LineCrossing::none) continue;
+            if (first >= 0) {  // at an end: a second line through the cell
+              first = -1;
+              break;
+            }
+            first = k, crossing = x, line_cut = c, c1 = d1, c2 = d2;
+            if (!at_end) break;
+          }
+          // At an end only the contact line: a trace's layer, y²/(2ρ) wide,
+          // shrinks to the end there, faster than the pieces graded towards
+          // it (pipe patch [-1, -0.5] x half, disk ring [1, 2] quarter, the
+          // trace the diagonal of a corner cell: 8.2e-7 off, estimate 1.2e-7).
+          if (at_end && first > 0) first = -1;
+          if (crossing == LineCrossing::split && first >= 0 && may_split)
+            return run_halves(c1, c2, inner, kind, budget, depth);
+          line_cut_found = first >= 0 && crossing == LineCrossing::cut;
+          if (line_cut_found && first > 0) {
+            const ConvexBody body = inner.shape->enclosing_body();
+            line_cut.layer_radius = body.radius_at(first == 1 ? inner.box.u0 : inner.box.u1);
+            line_cut.contact = line.a, line_cut.across = line.across;
+          }
+        }
       }
     }
+    const LineCut* oblique = line_cut_found ? &line_cut : nullptr;
     // The inner box's parameter lines through the outer cell: across them
     // the quadrants' parts of it change shape (a kink). Cut there first.
     if (kind == Inner::bilinear_part && may_split) {
@@ -867,9 +950,9 @@ struct Recursion {
     PairEstimate e;
     Unresolved parts;
     bool kinked = false;
-    double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations, nullptr, nullptr, contact_corner);
+    double lo = contour_pair(outer, inner, kind, n, budget, e.evaluations, nullptr, nullptr, contact_corner, oblique);
     double hi =
-        contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked, contact_corner);
+        contour_pair(outer, inner, kind, n + 2, budget, e.evaluations, &parts, &kinked, contact_corner, oblique);
     double diff = std::abs(hi - lo);
     // The Duffy rule at the contact converges geometrically (the integrand
     // is smooth in its variables): raise its order to the cap before
@@ -899,7 +982,7 @@ struct Recursion {
     // patch grids at 1e-8 hit the work cap, rows 1.3e-4 off).
     const bool facing = kind == Inner::facing_part || kind == Inner::cut_facing_part;
     if (kinked && (facing || (kind == Inner::sphere_piece && clear_of_ball))) {
-      const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations);
+      const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations, nullptr, nullptr, -1, oblique);
       diff = std::max(diff, std::abs(higher - hi));
       e.value = higher;
     }
@@ -913,7 +996,9 @@ struct Recursion {
     // close to 1, where two orders' difference underestimates the error by
     // about 1/(1 − ρ⁻⁴): orders 16 and 18 1.8e-9 apart on cells whose sum
     // was 1.3e-7 off. Widen it as for a kink across the cell (DESIGN.md §1).
-    const double safety = kinked || at_contact ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
+    // A cell cut at an oblique line likewise (the layer along an end plane's
+    // trace is graded, not removed).
+    const double safety = kinked || at_contact || oblique ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
     e.error = safety * diff + kContourInnerShare * budget;
     // A large kinked cell a little nearer the ball than a quarter of its
     // size skips the third order; split it until it is clear.
@@ -933,6 +1018,10 @@ struct Recursion {
     // down to the depth limit: 2^10 uncertified leaves per pair.)
     if (self) {
       split_towards_edges(outer, inner.box, c1, c2);
+    } else if (oblique) {
+      // No parts from the cut rule: across the longer side, the farther half first.
+      split_region(outer, c1, c2);
+      if (touches(outer, inner) && sampled_distance(c1, inner) < sampled_distance(c2, inner)) std::swap(c1, c2);
     } else if (contact_corner >= 0) {
       // Across the longer side, so that the contact cell stays square (its
       // rule's error scales with its area); the contact's half last.
@@ -950,9 +1039,19 @@ struct Recursion {
       // The farther half first: it needs less of the budget. Towards a
       // touching sphere's contact point by the distance to it (samples of a
       // large sphere's patch lie far from a small cell that holds it).
+      // Towards an end of a pipe's contact line likewise (sampled distances
+      // see the whole line: the end's half ran first, with half the budget,
+      // at every level).
       const bool point_contact = clear.known && clear.gap <= 0;
+      const auto holds_end = [&](const Region& c) {
+        const double slack = 1e-12 * (1 + c.radius + line.a.norm());
+        return line.touching &&
+               (segment_meets_box(line.a, line.a, c.aabb, slack) || segment_meets_box(line.b, line.b, c.aabb, slack));
+      };
+      const bool end_first = holds_end(c1) && !holds_end(c2), end_last = holds_end(c2) && !holds_end(c1);
       if (point_contact ? to_foot(c1) < to_foot(c2)
-                        : touches(outer, inner) && sampled_distance(c1, inner) < sampled_distance(c2, inner))
+                        : end_first || (!end_last && touches(outer, inner) &&
+                                        sampled_distance(c1, inner) < sampled_distance(c2, inner)))
         std::swap(c1, c2);
     }
     return run_halves(c1, c2, inner, kind, budget, depth);
