@@ -10,19 +10,25 @@ namespace vfs {
 
 namespace {
 
-// The direction r̂ of the generator of a cylinder or cone region nearest a
-// plane of front normal n (where the outward normal is most against n:
-// r̂ = −n⊥/|n⊥|), when that generator lies in the region's φ range; the
-// zero vector otherwise (n along the axis: every generator alike).
-Vec3 lowest_generator(const Vec3& n, const Region& conic, const ConvexBody& body) {
+// The generator of a cylinder or cone region nearest a plane of front
+// normal n (where the outward normal is most against n: r̂ = −n⊥/|n⊥|),
+// when it lies in the region's φ range: its r̂ (zero otherwise, or with n
+// along the axis: every generator alike) and whether it is an edge of that
+// range.
+struct LowestGenerator {
+  Vec3 rhat = Vec3::Zero();
+  bool box_edge = false;
+};
+LowestGenerator lowest_generator(const Vec3& n, const Region& conic, const ConvexBody& body) {
+  LowestGenerator out;
   const Vec3& A = body.axis;
   const Vec3 perp = n - n.dot(A) * A;
-  if (!(perp.norm() > 1e-6)) return Vec3::Zero();
+  if (!(perp.norm() > 1e-6)) return out;
   const Vec3 rhat = -perp.normalized();
   // φ from the frame the shape measures it in (r̂(0) and r̂(π/2) by
   // evaluation, off the axis).
   const double hm = 0.5 * (conic.box.u0 + conic.box.u1), rho = body.radius_at(hm);
-  if (!(rho > 0)) return Vec3::Zero();
+  if (!(rho > 0)) return out;
   const Vec3 base = body.center + hm * A;
   const Vec3 e1 = (conic.shape->eval(hm, 0).x - base) / rho;
   const Vec3 e2 = (conic.shape->eval(hm, 0.5 * std::numbers::pi).x - base) / rho;
@@ -30,8 +36,10 @@ Vec3 lowest_generator(const Vec3& n, const Region& conic, const ConvexBody& body
   double phi = std::atan2(rhat.dot(e2), rhat.dot(e1));
   phi -= period * std::floor((phi - conic.box.v0) / period);  // into [v0, v0 + 2π)
   const double slack = 1e-12 * period;
-  if (!(phi <= conic.box.v1 + slack || phi >= conic.box.v0 + period - slack)) return Vec3::Zero();
-  return rhat;
+  if (!(phi <= conic.box.v1 + slack || phi >= conic.box.v0 + period - slack)) return out;
+  out.rhat = rhat;
+  out.box_edge = !(phi > conic.box.v0 + slack && phi < conic.box.v1 - slack);
+  return out;
 }
 
 // The point of that generator at height h.
@@ -50,7 +58,8 @@ GeneratorContact generator_contact(const Region& plane, const Region& conic) {
   // The outward normal at angle φ is (r̂(φ) − k A)/√(1 + k²); the plane
   // touches where that is −n, so n·A = k/√(1 + k²) and r̂ = −n⊥/|n⊥|.
   if (std::abs(n.dot(body.axis) - k / std::sqrt(1 + k * k)) > 1e-12) return out;
-  const Vec3 rhat = lowest_generator(n, conic, body);
+  const LowestGenerator lowest = lowest_generator(n, conic, body);
+  const Vec3& rhat = lowest.rhat;
   if (rhat == Vec3::Zero()) return out;
   // Touching: the generator lies in the plane (it is parallel to it), along
   // the whole surface: decided from its domain's ends, with a slack from
@@ -65,7 +74,7 @@ GeneratorContact generator_contact(const Region& plane, const Region& conic) {
   const Vec3 along = out.b - out.a;
   if (!(along.norm() > 0)) return out;
   out.across = n.cross(along).normalized();
-  out.patch_edge = !(phi > conic.box.v0 + slack && phi < conic.box.v1 - slack);
+  out.patch_edge = lowest.box_edge;
   out.touching = true;
   return out;
 }
@@ -75,7 +84,7 @@ RimFoot rim_foot(const Region& plane, const Region& conic) {
   if (!plane.planar || !facing_part_is_phi_interval(conic)) return out;
   const ConvexBody body = conic.shape->enclosing_body();
   const Vec3 n = plane.cone.axis.normalized();
-  const Vec3 rhat = lowest_generator(n, conic, body);
+  const Vec3 rhat = lowest_generator(n, conic, body).rhat;
   if (rhat == Vec3::Zero()) return out;
   // Along the generator n · x is linear in the height (ρ is): lowest at an end.
   const Vec3 a = generator_point(body, rhat, conic.box.u0), b = generator_point(body, rhat, conic.box.u1);
