@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A pipe (radius 0.5, length 2) lying on a disk (radius 3) along the chord
 0.7 from its centre, turned by each angle about the disk's axis (one patch
 each): F(pipe -> disk) against the long-double reference of
