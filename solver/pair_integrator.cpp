@@ -770,25 +770,14 @@ struct Recursion {
     bool at_contact = false;
     int contact_corner = -1;      // the corner of the cell at a touching ball's contact
     bool clear_of_ball = false;  // the cell's gap to the ball at least a quarter of its size
-    bool nearly_clear = false;   // ... at least a sixteenth: clear within two halvings
     BallClearance clear;         // of a sphere piece's ball from the outer carrier
     const auto box_to = [](const Region& c, const Vec3& p) {
       return ((c.aabb.lo - p).cwiseMax(p - c.aabb.hi).cwiseMax(0.0)).norm();
     };
     const auto to_foot = [&](const Region& c) { return box_to(c, clear.foot); };
     if (kind == Inner::sphere_piece) {
-      const ConvexBody ball = inner.shape->enclosing_body();
-      clear = ball_clearance(outer, ball);
-      // The cell's own clearance (exact for a polygon cell, however the
-      // scene is turned), not only its carrier's: a plate cell far from the foot of
-      // a ball 1e-3 above the plate is far from the ball
-      // (counted as near, its kinked cells went without the third order:
-      // 1.5e-8 off with an estimate of 1.4e-9 at 1e-8).
-      const double to_centre = is_polygon(outer) ? distance_to_polygon(polygon_of(outer), ball.center)
-                                                  : box_to(outer, ball.center);
-      const double cell_gap = std::max(clear.gap, to_centre - ball.radius);
-      clear_of_ball = clear.known && cell_gap >= 0.25 * std::max(outer.len_u, outer.len_v);
-      nearly_clear = clear.known && cell_gap >= 0.0625 * std::max(outer.len_u, outer.len_v);
+      clear = ball_clearance(outer, inner.shape->enclosing_body());
+      clear_of_ball = clear.known && clear.gap >= 0.25 * std::max(outer.len_u, outer.len_v);
     } else if (kind == Inner::facing_part && outer.planar) {
       // A pipe tilted a little over a plate comes nearest it at one point of
       // a rim, where the plate's integrand changes as near a sphere's foot
@@ -981,7 +970,15 @@ struct Recursion {
     // order kept the graded cells from converging (a sphere on a disk with
     // patch grids at 1e-8 hit the work cap, rows 1.3e-4 off).
     const bool facing = kind == Inner::facing_part || kind == Inner::cut_facing_part;
-    if (kinked && (facing || (kind == Inner::sphere_piece && clear_of_ball))) {
+    // A cell that does not hold the ball's foot sees the silhouette as a
+    // regular curve too, however near the ball: a ball 1e-3 over a plate,
+    // a 2 × 1.33 plate cell 0.2 from the foot and 0.04 from the ball had
+    // orders 16 and 18 7.7e-10 apart and was 1.7e-8 off (1e-6).
+    const bool foot_away =
+        kind == Inner::sphere_piece && clear.known &&
+        (is_polygon(outer) ? distance_to_polygon(polygon_of(outer), clear.foot) : to_foot(outer)) >
+            1e-9 * std::max(outer.len_u, outer.len_v);
+    if (kinked && (facing || (kind == Inner::sphere_piece && (clear_of_ball || foot_away)))) {
       const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations, nullptr, nullptr, -1, oblique);
       diff = std::max(diff, std::abs(higher - hi));
       e.value = higher;
@@ -1000,10 +997,7 @@ struct Recursion {
     // trace is graded, not removed).
     const double safety = kinked || at_contact || oblique ? kKinkSafety : beyond_rule ? kBeyondRuleSafety : 1.0;
     e.error = safety * diff + kContourInnerShare * budget;
-    // A large kinked cell a little nearer the ball than a quarter of its
-    // size skips the third order; split it until it is clear.
-    const bool split_until_clear = kind == Inner::sphere_piece && kinked && !clear_of_ball && nearly_clear;
-    if ((e.error <= budget && !split_until_clear) || !may_split) {
+    if (e.error <= budget || !may_split) {
       e.hard = e.error > budget;
       total.add(e);
       return e.error;
