@@ -15,6 +15,8 @@ import subprocess
 import sys
 import tempfile
 
+import h5py
+
 REFERENCE = 0.433565685885609328
 
 
@@ -28,14 +30,14 @@ def scene(deg, tol):
 
 
 def run(binary, deg, tol, work):
-    yaml, h5, csv, t = (os.path.join(work, n) for n in ("s.yaml", "x.h5", "x.csv", "time"))
+    yaml, h5, t = (os.path.join(work, n) for n in ("s.yaml", "x.h5", "time"))
     with open(yaml, "w") as f:
         f.write(scene(deg, tol))
     out = subprocess.run(["/usr/bin/time", "-f", "%U", "-o", t, binary, "run", yaml, "-o", h5, "--threads", "1"],
                          capture_output=True, text=True).stdout
-    subprocess.run([binary, "export", h5, "--format", "csv", "-o", csv], capture_output=True, check=True)
-    F = next(float(l.split(",")[2]) for l in open(csv) if l.startswith("1,0,"))
-    est = float(re.search(r"max (\S+) per view factor", out).group(1))
+    with h5py.File(h5, "r") as f:  # entry (pipe -> disk) and its own estimate
+        F = float(f["view_factors"][1, 0])
+        est = float(f["error_estimates"][1, 0])
     hard = re.search(r"(\d+) hard", out)
     evals = re.search(r"(\S+) kernel evaluations", out).group(1)
     err = abs(F - REFERENCE)

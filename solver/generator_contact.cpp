@@ -38,7 +38,9 @@ LowestGenerator lowest_generator(const Vec3& n, const Region& conic, const Conve
   const double slack = 1e-12 * period;
   if (!(phi <= conic.box.v1 + slack || phi >= conic.box.v0 + period - slack)) return out;
   out.rhat = rhat;
-  out.box_edge = !(phi > conic.box.v0 + slack && phi < conic.box.v1 - slack);
+  // A whole turn has no edge: its seam is no jump.
+  out.box_edge = conic.box.v1 - conic.box.v0 < period - slack &&
+                 !(phi > conic.box.v0 + slack && phi < conic.box.v1 - slack);
   return out;
 }
 
@@ -83,6 +85,11 @@ RimFoot rim_foot(const Region& plane, const Region& conic) {
   RimFoot out;
   if (!plane.planar || !facing_part_is_phi_interval(conic)) return out;
   const ConvexBody body = conic.shape->enclosing_body();
+  // Cylinders only: measured for them; on a tilted frustum resting on its
+  // rim the split towards the foot made estimates worse (1.4e-6 off with
+  // an estimate of 2.9e-7 at 1e-6, tilt 0.05), its trace on the plane
+  // being what the plate's path misses there.
+  if (body.slope != 0) return out;
   const Vec3 n = plane.cone.axis.normalized();
   const Vec3 rhat = lowest_generator(n, conic, body).rhat;
   if (rhat == Vec3::Zero()) return out;

@@ -23,7 +23,7 @@ struct GeneratorContact {
 // if the plane is tangent to the body there.
 GeneratorContact generator_contact(const Region& plane, const Region& conic);
 
-// Where a cylinder or cone region (outside) comes nearest a plane at one
+// Where a cylinder region (outside) comes nearest a plane at one
 // point, an end of its lowest generator (a pipe tilted a little over a
 // plate rests, or nearly, on its rim there): that point and its height over
 // the plane (negative: below it). Not known where the lowest generator is

@@ -267,12 +267,12 @@ bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
 // the polygon clipped by each point's tangent plane — the kinks lie along
 // generators (cone_view_kinked). Taken where the polygon comes within the
 // trace's largest radius of the point where the axis pierces its plane:
-// R / |cos| of the axis against the polygon's normal for a cylinder; for a
-// cone only with the axis along the normal (a circle: a cone lying on a
-// plate keeps its contour path, and so does a cylinder nearly lying on it,
-// below kNearlyLying).
-// |cos| of a cylinder's axis against a plate's normal below which the plate
-// stays outer (its contour path, the rim's foot split as for a sphere): a
+// R / |cos| of the axis against the polygon's normal for a cylinder, the
+// circle's radius for a cone standing on its axis, anywhere for a tilted
+// cone. A cylinder or cone nearly lying on the polygon along a generator
+// (within kNearlyLying) keeps its contour path.
+// How far n · axis may be from lying (|cos| of a cylinder's axis against a
+// plate's normal) for the plate to stay outer (its contour path, the rim's foot split as for a sphere): a
 // pipe of radius 0.5 and length 2 resting on its rim, tilted by t: the
 // curved side outer went uncertified for 1e-10 ≤ t ≤ 3e-3 (its integrand
 // turns across a band of width ~t about the lowest generator), the plate
@@ -286,7 +286,14 @@ bool polygon_reaches_into_cone(const Region& body_region, const Region& poly_reg
   const ConvexBody body = body_region.shape->enclosing_body();
   const Polygon4 poly = polygon_of(poly_region);
   const double cosine = body.axis.dot(poly.normal), along = std::abs(cosine);
-  if (along < kNearlyLying || (body.slope != 0 && along < 1 - 1e-9)) return false;
+  // Lying along a generator where n · axis = k/√(1 + k²) (generator_contact).
+  const double k = body.slope;
+  if (std::abs(cosine - k / std::sqrt(1 + k * k)) < kNearlyLying) return false;
+  // A tilted cone's trace is a conic with no radius at hand: the curved
+  // side outer wherever it is near (a frustum tilted by 0.3 resting on its
+  // rim had been 6.7e-6 off with an estimate of 2.4e-9 at 1e-8 on the
+  // plate's path).
+  if (k != 0 && along < 1 - 1e-9) return true;
   const double t = poly.normal.dot(poly.v[0] - body.center) / cosine;  // the pierce point's height
   const Vec3 x = body.center + body.axis * t;
   const double reach = body.radius_at(t) / along;
@@ -979,7 +986,8 @@ struct Recursion {
         (is_polygon(outer) ? distance_to_polygon(polygon_of(outer), clear.foot) : to_foot(outer)) >
             1e-9 * std::max(outer.len_u, outer.len_v);
     if (kinked && (facing || (kind == Inner::sphere_piece && (clear_of_ball || foot_away)))) {
-      const double higher = contour_pair(outer, inner, kind, n + 4, budget, e.evaluations, nullptr, nullptr, -1, oblique);
+      const double higher =
+          contour_pair(outer, inner, kind, n + 4, budget, e.evaluations, nullptr, nullptr, contact_corner, oblique);
       diff = std::max(diff, std::abs(higher - hi));
       e.value = higher;
     }

@@ -142,7 +142,7 @@ double distance_to_polygon(const Polygon4& poly, const Vec3& p) {
     const Vec3& b = poly.v[(k + 1) % 4];
     const double side = (b - a).cross(foot - a).dot(poly.normal);
     left = left || side > 0, right = right || side < 0;
-    nearest = std::min(nearest, segment_distance(a, b, p, p));
+    nearest = std::min(nearest, segment::distance_to(p, a, b));
   }
   return left && right ? nearest : (p - foot).norm();
 }

@@ -634,6 +634,31 @@ TEST_P(HardPairs, PipeTiltedBy1e3OverAPlate) { expect_pipe_almost_on_plate(1e-3L
 TEST_P(HardPairs, PipeTiltedBy1e3RestingOnItsRim) {
   expect_pipe_almost_on_plate(1e-3L, 0.5L / std::sqrt(1 + 1e-6L), GetParam());
 }
+// A frustum (radii 0.5 → 0.3, height 1, axis (sin θ, 0, cos θ)) resting on
+// its base rim on the plate [−2, 2]², one patch each: at θ = 0.3 it had
+// been 6.7e-6 off with an estimate of 2.4e-9 at 1e-8 (the plate's path,
+// which misses the tilted cone's trace; now the cone outer). Both entries
+// against the long-double reference of the tilted frustum.
+void expect_frustum_resting_on_rim(LD theta, double tol) {
+  using reference::LDv;
+  const LDv axis = {std::sin(theta), 0, std::cos(theta)}, e1 = {std::cos(theta), 0, -std::sin(theta)};
+  const LD zc = 0.5L * std::sin(theta);  // the base rim's lowest point on the plate
+  const ViewFactorResult r = solve(
+      "surfaces:\n  - {name: plate, type: rectangle, origin: [-2, -2, 0], u: [4, 0, 0], v: [0, 4, 0]}\n"
+      "  - {name: f, type: cone, center: [0.1, 0.2, " + num(zc) + "], axis: [" + num(axis[0]) + ", 0, " +
+          num(axis[2]) + "], base_radius: 0.5, top_radius: 0.3, height: 1}\n",
+      tol);
+  expect_sane(r);
+  const std::vector<LDv> plate = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+  const LD k = -0.2L, f = reference::cone_patch_to_polygon({0.1L, 0.2L, zc}, 0.5L, k, e1, reference::cross(axis, e1),
+                                                         axis, 0, 1, 0, 2 * kPi, plate, 1e-13L);
+  const LD area = 2 * kPi * std::sqrt(1 + k * k) * (0.5L + k / 2);  // 2π √(1+k²) ∫ρ dh
+  expect_entry(r, 1, 0, f, tol);
+  expect_entry(r, 0, 1, f * area / 16, tol);
+  EXPECT_LE(r.error_estimates(1, 0), tol) << "not certified";
+}
+TEST_P(HardPairs, FrustumTiltedBy03RestingOnItsRim) { expect_frustum_resting_on_rim(0.3L, GetParam()); }
+TEST_P(HardPairs, FrustumTiltedBy1RestingOnItsRim) { expect_frustum_resting_on_rim(1.0L, GetParam()); }
 TEST_P(HardPairs, PipeTiltedBy2e2RestingOnItsRim) {
   // The rim's lowest point on the plate: zc = R cos(atan t).
   expect_pipe_almost_on_plate(2e-2L, 0.5L / std::sqrt(1 + 4e-4L), GetParam());
