@@ -87,11 +87,11 @@ TEST(HardPairEntries, SphereInACubeTimesTwoEveryEntryWithinItsEstimate) {
 // A ball of radius 0.5 1e-3 above the plate [−2, 2]² (its centre over
 // (0.2, 0.1)), grids [2, 3] on the plate and [3, 4] on the sphere, 1e-8:
 // plate cells far from the ball's foot had counted as near the ball (their
-// carrier is 1e-3 from it), so their kinked cells went without the third
+// plane is 1e-3 from it), so their kinked cells went without the third
 // order: these entries were 1.2–3 × their estimates, and sphere patch 6
 // (θ ∈ [0, π/3], φ ∈ [π, 3π/2]) → plate patch 2 1.5e-8 off with an
-// estimate of 1.4e-9 until a kinked cell nearly clear of the ball was split
-// until clear (docs/accuracy.md, "A ball over a plate on grids").
+// estimate of 1.4e-9. Now a kinked cell that does not hold the foot takes
+// the third order (docs/accuracy.md, "A ball over a plate on grids").
 TEST(HardPairEntries, BallOverAPlateFarCellsTakeTheThirdOrder) {
   constexpr double kTol = 1e-8;
   const Scene scene = parse_scene(R"(
