@@ -21,6 +21,10 @@
 #                                    (2-5 s unsanitized);
 #                                    their paths run in the one-patch and pole-contact
 #                                    tests, which stay
+#   HardPairsAt1e8.*, HardPairEntries.BallOverAPlateFarCellsTakeTheThirdOrder
+#                                    a pipe on a disk's grids and a ball over a plate's at
+#                                    1e-8 (2-9 s unsanitized); the same paths run in the
+#                                    pipe-on-disk 1e-6 tests and the sphere tests, which stay
 #   Saddles/SaddleBox.*/h1_tol1e6, h1_tol1e8, h05_tol1e6
 #                                    the saddle box against its reference, 124 s and
 #                                    more each sanitized; h1_tol1e4 (20 s) runs the same paths
@@ -30,7 +34,7 @@
 # A sanitizer report fails the test that triggered it (and so this script).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-exclude='^examples\.consumer|^Shared/|^Cli\.SameDatasetsForAnyThreadCount$|^Cli\.H5pyFindsEverySpecDataset$|^Determinism\.|^Assembly\.IdenticalForAnyThreadCount$|^Tolerances/HardPairs\..*/tol1e8( |$)|^HardPairsFlat\.|^Tolerances/HardPairs\.SphereTouchingADiskWithFinerGrids/|^Tolerances/HardPairs\.TouchingSpheres(OneTenTheOther)?ContactAtAPatchCorner/|^HardPairsAt1e6\.ParallelCylinders|^HardPairsAt1e6\.SphereAtGap1e3BesideACylindersSide$|^Saddles/SaddleBox\..*/(h1_tol1e6|h1_tol1e8|h05_tol1e6)( |$)'
+exclude='^examples\.consumer|^Shared/|^Cli\.SameDatasetsForAnyThreadCount$|^Cli\.H5pyFindsEverySpecDataset$|^Determinism\.|^Assembly\.IdenticalForAnyThreadCount$|^Tolerances/HardPairs\..*/tol1e8( |$)|^HardPairsFlat\.|^Tolerances/HardPairs\.SphereTouchingADiskWithFinerGrids/|^Tolerances/HardPairs\.TouchingSpheres(OneTenTheOther)?ContactAtAPatchCorner/|^HardPairsAt1e6\.ParallelCylinders|^HardPairsAt1e6\.SphereAtGap1e3BesideACylindersSide$|^HardPairsAt1e8\.|^HardPairEntries\.BallOverAPlateFarCellsTakeTheThirdOrder$|^Saddles/SaddleBox\..*/(h1_tol1e6|h1_tol1e8|h05_tol1e6)( |$)'
 cmake -S . -B build-asan -DVFSOLVE_SANITIZE=ON
 cmake --build build-asan -j2
 ctest --test-dir build-asan --output-on-failure -j2 -E "$exclude"
