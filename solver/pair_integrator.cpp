@@ -258,6 +258,17 @@ bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
   return true;  // not located: assume a kink (a third order, widened)
 }
 
+// How far n · axis may be from lying (|cos| of a cylinder's axis against a
+// plate's normal) for the plate to stay outer (its contour path, the rim's
+// foot split as for a sphere): a pipe of radius 0.5 and length 2 resting
+// on its rim, tilted by t: the curved side outer went uncertified for
+// 1e-10 ≤ t ≤ 3e-3 (its integrand turns across a band of width ~t about
+// the lowest generator), the plate
+// outer is certified from lying to t = 0.05 at 1e-6 and 1e-8 but had a
+// wrong estimate leaning at t = 3 (docs/accuracy.md, "A pipe tilted a
+// little"); both agree at 0.03 and 0.05.
+constexpr double kNearlyLying = 0.03;
+
 // A polygon reaching into the body of a cylinder or cone region seen from
 // outside (the infinite one): its points inside see the region's back, so
 // the facing part is empty there and the outer integrand over the polygon
@@ -271,16 +282,6 @@ bool polygon_view_kinked(const Region& cell, const Polygon4& poly) {
 // circle's radius for a cone standing on its axis, anywhere for a tilted
 // cone. A cylinder or cone nearly lying on the polygon along a generator
 // (within kNearlyLying) keeps its contour path.
-// How far n · axis may be from lying (|cos| of a cylinder's axis against a
-// plate's normal) for the plate to stay outer (its contour path, the rim's foot split as for a sphere): a
-// pipe of radius 0.5 and length 2 resting on its rim, tilted by t: the
-// curved side outer went uncertified for 1e-10 ≤ t ≤ 3e-3 (its integrand
-// turns across a band of width ~t about the lowest generator), the plate
-// outer is certified from lying to t = 0.05 at 1e-6 and 1e-8 but had a
-// wrong estimate leaning at t = 3 (docs/accuracy.md, "A pipe tilted a
-// little"); both agree at 0.03 and 0.05.
-constexpr double kNearlyLying = 0.03;
-
 bool polygon_reaches_into_cone(const Region& body_region, const Region& poly_region) {
   if (!is_cone_outside(body_region) || !is_polygon(poly_region)) return false;
   const ConvexBody body = body_region.shape->enclosing_body();
@@ -300,8 +301,6 @@ bool polygon_reaches_into_cone(const Region& body_region, const Region& poly_reg
   if (!(reach > 0)) return false;
   return distance_to_polygon(poly, x) < reach;  // x in the plane: 0 inside
 }
-
-
 
 double exact_inner_pair(const Region& outer, const Polygon4& inner, int order, int64_t& evals,
                         Unresolved* parts = nullptr);
@@ -777,7 +776,7 @@ struct Recursion {
     bool at_contact = false;
     int contact_corner = -1;      // the corner of the cell at a touching ball's contact
     bool clear_of_ball = false;  // the cell's gap to the ball at least a quarter of its size
-    BallClearance clear;         // of a sphere piece's ball from the outer carrier
+    BallClearance clear;         // of a sphere piece's ball from the outer carrier, or a pipe rim's foot
     const auto box_to = [](const Region& c, const Vec3& p) {
       return ((c.aabb.lo - p).cwiseMax(p - c.aabb.hi).cwiseMax(0.0)).norm();
     };
@@ -835,13 +834,17 @@ struct Recursion {
     LineCut line_cut;
     bool line_cut_found = false;
     GeneratorContact line;  // of a pipe lying on the plate: its ends' cells split last
+    // Whether cell c's box holds the point x of the contact line.
+    const auto cell_holds = [&](const Region& c, const Vec3& x) {
+      return segment_meets_box(x, x, c.aabb, 1e-12 * (1 + c.radius + line.a.norm()));
+    };
     if (kind == Inner::facing_part && outer.planar) {
       line = generator_contact(outer, inner);
       if (line.touching) {
         const double slack = 1e-12 * (1 + outer.radius + line.a.norm());
         at_contact = segment_meets_box(line.a, line.b, outer.aabb, slack);
         Region c1, c2;
-        const auto holds = [&](const Vec3& x) { return segment_meets_box(x, x, outer.aabb, slack); };
+        const auto holds = [&](const Vec3& x) { return cell_holds(outer, x); };
         // The end planes' traces (through the ends, across the line): at
         // distance y from the line F changes within ~y²/2 of them (the strip
         // a point sees is that high), a layer no cell straddling them
@@ -1046,9 +1049,7 @@ struct Recursion {
       // at every level).
       const bool point_contact = clear.known && clear.gap <= 0;
       const auto holds_end = [&](const Region& c) {
-        const double slack = 1e-12 * (1 + c.radius + line.a.norm());
-        return line.touching &&
-               (segment_meets_box(line.a, line.a, c.aabb, slack) || segment_meets_box(line.b, line.b, c.aabb, slack));
+        return line.touching && (cell_holds(c, line.a) || cell_holds(c, line.b));
       };
       const bool end_first = holds_end(c1) && !holds_end(c2), end_last = holds_end(c2) && !holds_end(c1);
       if (point_contact ? to_foot(c1) < to_foot(c2)

@@ -599,6 +599,26 @@ void expect_pipe_over_tilted_plate(LD gap, double tol) {
 TEST_P(HardPairs, PipeAtGap1e3OverATiltedPlate) { expect_pipe_over_tilted_plate(1e-3L, GetParam()); }
 TEST_P(HardPairs, PipeLyingOnATiltedPlate) { expect_pipe_over_tilted_plate(0, GetParam()); }
 
+// One patch of a cylinder or cone `body` (base centre c, unit axis, base
+// radius r0, slope k, height h; e1 ⊥ axis) over one patch of the plate
+// [−2, 2]²: both entries against the long-double reference of the body
+// (each point seeing the plate clipped by its tangent plane), and the
+// entry certified.
+void expect_one_patch_over_plate(const std::string& body, const reference::LDv& c, const reference::LDv& axis,
+                                 const reference::LDv& e1, LD r0, LD k, LD h, double tol) {
+  const ViewFactorResult r = solve(
+      "surfaces:\n  - {name: plate, type: rectangle, origin: [-2, -2, 0], u: [4, 0, 0], v: [0, 4, 0]}\n  - " + body +
+          "\n",
+      tol);
+  expect_sane(r);
+  const std::vector<reference::LDv> plate = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+  const LD f = reference::cone_patch_to_polygon(c, r0, k, e1, reference::cross(axis, e1), axis, 0, h, 0, 2 * kPi,
+                                                plate, 1e-13L);
+  const LD area = 2 * kPi * std::sqrt(1 + k * k) * (r0 * h + k * h * h / 2);  // 2π √(1+k²) ∫ρ dh
+  expect_entry(r, 1, 0, f, tol);
+  expect_entry(r, 0, 1, f * area / 16, tol);
+  EXPECT_LE(r.error_estimates(1, 0), tol) << "not certified";
+}
 // A pipe (radius 0.5, x ∈ [−1, 1], axis at y = 0.3) over the plate [−2, 2]²,
 // its axis rising by `tilt` from the height zc at x = −1. One patch each,
 // both entries against the long-double reference of the tilted pipe (its
@@ -613,56 +633,34 @@ TEST_P(HardPairs, PipeLyingOnATiltedPlate) { expect_pipe_over_tilted_plate(0, Ge
 // outer) guards the plate's path at the threshold: 2.6e-6 off, estimate
 // 2.9e-7 there before the touching foot was made a corner.
 void expect_pipe_almost_on_plate(LD tilt, LD zc, double tol) {
-  using reference::LDv;
   const LD m = std::sqrt(1 + tilt * tilt);
-  const LDv axis = {1 / m, 0, tilt / m}, down = {tilt / m, 0, -1 / m};  // down: from the axis to the lowest generator
-  const ViewFactorResult r = solve(
-      "surfaces:\n  - {name: plate, type: rectangle, origin: [-2, -2, 0], u: [4, 0, 0], v: [0, 4, 0]}\n"
-      "  - {name: pipe, type: cylinder, center: [-1, 0.3, " + num(zc) + "], axis: [1, 0, " + num(tilt) +
-          "], radius: 0.5, height: 2}\n",
-      tol);
-  expect_sane(r);
-  const std::vector<LDv> plate = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
-  const LD f = reference::cone_patch_to_polygon({-1, 0.3L, zc}, 0.5L, 0, down, reference::cross(axis, down), axis, 0,
-                                                2, 0, 2 * kPi, plate, 1e-13L);
-  expect_entry(r, 1, 0, f, tol);
-  expect_entry(r, 0, 1, f * (2 * kPi * 0.5L * 2) / 16, tol);
-  EXPECT_LE(r.error_estimates(1, 0), tol) << "not certified";
+  const reference::LDv axis = {1 / m, 0, tilt / m}, down = {tilt / m, 0, -1 / m};  // to the lowest generator
+  expect_one_patch_over_plate("{name: pipe, type: cylinder, center: [-1, 0.3, " + num(zc) + "], axis: [1, 0, " +
+                                  num(tilt) + "], radius: 0.5, height: 2}",
+                              {-1, 0.3L, zc}, axis, down, 0.5L, 0, 2, tol);
 }
 TEST_P(HardPairs, PipeTiltedBy9e13OnAPlate) { expect_pipe_almost_on_plate(9e-13L, 0.5L, GetParam()); }
 TEST_P(HardPairs, PipeTiltedBy1e3OverAPlate) { expect_pipe_almost_on_plate(1e-3L, 0.5L, GetParam()); }
 TEST_P(HardPairs, PipeTiltedBy1e3RestingOnItsRim) {
   expect_pipe_almost_on_plate(1e-3L, 0.5L / std::sqrt(1 + 1e-6L), GetParam());
 }
-// A frustum (radii 0.5 → 0.3, height 1, axis (sin θ, 0, cos θ)) resting on
-// its base rim on the plate [−2, 2]², one patch each: at θ = 0.3 it had
-// been 6.7e-6 off with an estimate of 2.4e-9 at 1e-8 (the plate's path,
-// which misses the tilted cone's trace; now the cone outer). Both entries
-// against the long-double reference of the tilted frustum.
-void expect_frustum_resting_on_rim(LD theta, double tol) {
-  using reference::LDv;
-  const LDv axis = {std::sin(theta), 0, std::cos(theta)}, e1 = {std::cos(theta), 0, -std::sin(theta)};
-  const LD zc = 0.5L * std::sin(theta);  // the base rim's lowest point on the plate
-  const ViewFactorResult r = solve(
-      "surfaces:\n  - {name: plate, type: rectangle, origin: [-2, -2, 0], u: [4, 0, 0], v: [0, 4, 0]}\n"
-      "  - {name: f, type: cone, center: [0.1, 0.2, " + num(zc) + "], axis: [" + num(axis[0]) + ", 0, " +
-          num(axis[2]) + "], base_radius: 0.5, top_radius: 0.3, height: 1}\n",
-      tol);
-  expect_sane(r);
-  const std::vector<LDv> plate = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
-  const LD k = -0.2L, f = reference::cone_patch_to_polygon({0.1L, 0.2L, zc}, 0.5L, k, e1, reference::cross(axis, e1),
-                                                         axis, 0, 1, 0, 2 * kPi, plate, 1e-13L);
-  const LD area = 2 * kPi * std::sqrt(1 + k * k) * (0.5L + k / 2);  // 2π √(1+k²) ∫ρ dh
-  expect_entry(r, 1, 0, f, tol);
-  expect_entry(r, 0, 1, f * area / 16, tol);
-  EXPECT_LE(r.error_estimates(1, 0), tol) << "not certified";
-}
-TEST_P(HardPairs, FrustumTiltedBy03RestingOnItsRim) { expect_frustum_resting_on_rim(0.3L, GetParam()); }
-TEST_P(HardPairs, FrustumTiltedBy1RestingOnItsRim) { expect_frustum_resting_on_rim(1.0L, GetParam()); }
 TEST_P(HardPairs, PipeTiltedBy2e2RestingOnItsRim) {
   // The rim's lowest point on the plate: zc = R cos(atan t).
   expect_pipe_almost_on_plate(2e-2L, 0.5L / std::sqrt(1 + 4e-4L), GetParam());
 }
+// A frustum (radii 0.5 → 0.3, height 1, axis (sin θ, 0, cos θ)) resting on
+// its base rim on the plate, one patch each: at θ = 0.3 it had been 6.7e-6
+// off with an estimate of 2.4e-9 at 1e-8 (the plate's path, which misses
+// the tilted cone's trace; now the cone outer).
+void expect_frustum_resting_on_rim(LD theta, double tol) {
+  const reference::LDv axis = {std::sin(theta), 0, std::cos(theta)}, e1 = {std::cos(theta), 0, -std::sin(theta)};
+  const LD zc = 0.5L * std::sin(theta);  // the base rim's lowest point on the plate
+  expect_one_patch_over_plate("{name: f, type: cone, center: [0.1, 0.2, " + num(zc) + "], axis: [" + num(axis[0]) +
+                                  ", 0, " + num(axis[2]) + "], base_radius: 0.5, top_radius: 0.3, height: 1}",
+                              {0.1L, 0.2L, zc}, axis, e1, 0.5L, -0.2L, 1, tol);
+}
+TEST_P(HardPairs, FrustumTiltedBy03RestingOnItsRim) { expect_frustum_resting_on_rim(0.3L, GetParam()); }
+TEST_P(HardPairs, FrustumTiltedBy1RestingOnItsRim) { expect_frustum_resting_on_rim(1.0L, GetParam()); }
 
 // An open tube (radius 0.6, height 1) or a frustum (radii 0.8 → 0.4)
 // standing on the plate [−2, 2]², its axis at (0.1, 0.2), at height 1.1 or
